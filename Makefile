@@ -1,0 +1,44 @@
+# Every set-up step lives here: a fresh clone needs only `make demo` and `make test`.
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+export SINTESIS_CACHE ?= $(CURDIR)/.cache
+
+.PHONY: demo test bench fuzz soak clean venv system
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[all,test]'
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+# Xvfb and xdotool for the window tests (Debian packages); best effort, tests skip with a reason without them.
+system:
+	@command -v Xvfb >/dev/null 2>&1 && command -v xdotool >/dev/null 2>&1 || \
+	  { command -v apt-get >/dev/null 2>&1 && [ "$$(id -u)" = 0 ] && \
+	    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq xvfb xdotool >/dev/null) || \
+	    echo "note: Xvfb/xdotool not installed; window tests will be skipped"; }
+
+demo: $(STAMP)
+	$(VENV)/bin/sintesis info
+	$(VENV)/bin/sintesis render examples/scenes/crane.toml -o out/crane.png --size 800x600
+	$(VENV)/bin/sintesis gallery -o out/gallery
+	@echo "demo images written to out/ (open out/gallery/index.html)"
+
+test: $(STAMP) system
+	$(PY) -m pytest -q -n 2
+
+bench: $(STAMP)
+	$(PY) benchmarks/run.py
+
+fuzz: $(STAMP)
+	$(PY) -m pytest -q -m slow tests -k fuzz
+
+soak: $(STAMP)
+	$(PY) -m pytest -q -m slow tests -k soak
+
+clean:
+	rm -rf $(VENV) out .cache build dist *.egg-info src/*.egg-info

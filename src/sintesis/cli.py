@@ -1,0 +1,73 @@
+"""The ``sintesis`` command line.
+
+Each subcommand lives in :mod:`sintesis.commands` as a module with
+``add_parser(subparsers)`` and ``run(args) -> int``. Errors a user can cause
+print one line on stderr and exit with status 2; an interrupt exits 130.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from .errors import SintesisError
+
+# Subcommand name → module under sintesis.commands (imported only when used).
+COMMANDS = {
+    "info": "info",
+    "render": "render",
+    "gallery": "gallery",
+    "mesh": "mesh",
+    "image": "image",
+    "pick": "pick",
+    "view": "view",
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # argparse's own errors: one line, status 2
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    parser = _Parser(prog="sintesis", description="Image synthesis and animation on the programmable OpenGL pipeline.")
+    from . import __version__
+    parser.add_argument("--version", action="version", version=f"sintesis {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name, module in COMMANDS.items():
+        if only is not None and name != only:
+            sub.add_parser(name, help=f"(see sintesis {name} --help)", add_help=False)
+            continue
+        try:
+            mod = importlib.import_module(f"sintesis.commands.{module}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"sintesis.commands.{module}":
+                continue  # not built yet
+            raise
+        mod.add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    first = next((a for a in argv if not a.startswith("-")), None)
+    parser = build_parser(first if first in COMMANDS else None)
+    args = parser.parse_args(argv)
+    if not getattr(args, "command", None) or not hasattr(args, "func"):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except SintesisError as exc:
+        print(f"sintesis {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"sintesis {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,43 @@
+"""The one exception family of sintesis.
+
+Every error a user can cause (a bad file, a bad key, a bad value, no GL
+context) is a :class:`SintesisError` whose message is one line a user can act
+on: which file, which key, what was expected. The CLI prints that line and
+exits with status 2.
+"""
+
+from __future__ import annotations
+
+
+class SintesisError(Exception):
+    """Base class of every error sintesis raises on purpose."""
+
+
+class ContextError(SintesisError):
+    """No OpenGL context could be created (headless or windowed)."""
+
+
+class ShaderError(SintesisError):
+    """A GLSL file failed to preprocess, compile or link, or a name is missing."""
+
+
+class SceneError(SintesisError):
+    """A scene file or scene object is invalid."""
+
+
+class MeshError(SintesisError):
+    """A mesh is malformed or a mesh file cannot be read."""
+
+
+class ImageError(SintesisError):
+    """An image file cannot be read or an image is not what was expected."""
+
+
+class ParameterError(SintesisError):
+    """A value passed through the API or the command line is out of range."""
+
+
+def where(file: object | None, key: str | None = None) -> str:
+    """Format the 'file: key: ' prefix of an error message."""
+    parts = [str(p) for p in (file, key) if p not in (None, "")]
+    return ": ".join(parts) + ": " if parts else ""

@@ -1,0 +1,41 @@
+"""Mesh files: OBJ, STL, PLY, OFF, glTF … through trimesh (a maintained library)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .mesh import Mesh
+from ..errors import MeshError
+
+MAX_VERTICES = 20_000_000
+
+
+def load_mesh(path: str | Path) -> Mesh:
+    """Read a mesh file as stored (no merging or re-winding): positions, and normals/uv where present."""
+    p = Path(path)
+    if not p.is_file():
+        raise MeshError(f"{p}: no such mesh file")
+    try:
+        import trimesh
+        loaded = trimesh.load(p, force="mesh", process=False, maintain_order=True)
+    except Exception as exc:  # trimesh raises many types for bad files
+        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise MeshError(f"{p}: cannot read mesh ({msg})") from None
+    verts = getattr(loaded, "vertices", None)
+    faces = getattr(loaded, "faces", None)
+    if verts is None or faces is None or len(verts) == 0 or len(faces) == 0:
+        raise MeshError(f"{p}: the file has no triangles")
+    if len(verts) > MAX_VERTICES:
+        raise MeshError(f"{p}: {len(verts)} vertices is over the limit of {MAX_VERTICES}")
+    attrs = {"position": np.asarray(verts, dtype=np.float32)}
+    # trimesh keeps normals read from the file (OBJ "vn") in its cache; it never invents them here.
+    vn = loaded._cache.get("vertex_normals") if hasattr(loaded, "_cache") else None
+    uv = getattr(getattr(loaded, "visual", None), "uv", None)
+    if uv is not None and len(uv) == len(verts):
+        attrs["texcoord"] = np.asarray(uv, dtype=np.float32)
+    if vn is not None and len(vn) == len(verts):
+        attrs["normal"] = np.asarray(vn, dtype=np.float32)
+    mesh = Mesh(attrs, np.asarray(faces, dtype=np.uint32).reshape(-1), "triangles", name=p.stem)
+    return mesh

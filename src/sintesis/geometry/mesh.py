@@ -1,0 +1,199 @@
+"""Mesh data: vertices with any attributes, optional indices, a primitive mode.
+
+Plain numpy data (no GL). Attribute names are the shader's without ``in_``:
+``position`` (required), ``normal``, ``color``, ``texcoord`` or any user name;
+:mod:`sintesis.gl.resources` uploads them as ``in_<name>``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import MeshError
+
+MODES = ("points", "lines", "line_strip", "line_loop", "triangles", "triangle_strip", "triangle_fan")
+RESTART = 0xFFFFFFFF  # primitive-restart index for strips (C2.5)
+
+
+@dataclass
+class Mesh:
+    """A mesh: ``attributes["position"]`` (N, 3) and friends, ``indices`` (M,) or None."""
+
+    attributes: dict[str, np.ndarray]
+    indices: np.ndarray | None = None
+    mode: str = "triangles"
+    name: str = ""
+    restart: bool = False  # indices contain RESTART separators (strips)
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self):
+        if "position" not in self.attributes:
+            raise MeshError(f"mesh {self.name!r}: a 'position' attribute is required")
+        if self.mode not in MODES:
+            raise MeshError(f"mesh {self.name!r}: mode {self.mode!r} is not one of {', '.join(MODES)}")
+        attrs = {}
+        n = None
+        for k, v in self.attributes.items():
+            a = np.asarray(v, dtype=np.float32)
+            if a.ndim == 1:
+                a = a[:, None]
+            if a.ndim != 2 or a.shape[1] > 4:
+                raise MeshError(f"mesh {self.name!r}: attribute {k!r} must be (N, 1..4), got shape {a.shape}")
+            if not np.all(np.isfinite(a)):
+                raise MeshError(f"mesh {self.name!r}: attribute {k!r} has NaN or infinite values")
+            if n is None:
+                n = len(a)
+            elif len(a) != n:
+                raise MeshError(f"mesh {self.name!r}: attribute {k!r} has {len(a)} rows, position has {n}")
+            attrs[k] = np.ascontiguousarray(a)
+        self.attributes = attrs
+        if self.attributes["position"].shape[1] != 3:
+            raise MeshError(f"mesh {self.name!r}: position must be (N, 3)")
+        if self.indices is not None:
+            idx = np.asarray(self.indices).reshape(-1)
+            if idx.size and (idx.min() < 0 or (idx[idx != RESTART].max(initial=0) >= n)):
+                raise MeshError(f"mesh {self.name!r}: an index is outside 0..{n - 1}")
+            self.indices = np.ascontiguousarray(idx, dtype=np.uint32)
+
+    # --- basic facts -------------------------------------------------------
+    @property
+    def positions(self) -> np.ndarray:
+        return self.attributes["position"]
+
+    @property
+    def vertex_count(self) -> int:
+        return len(self.positions)
+
+    def has(self, name: str) -> bool:
+        return name in self.attributes
+
+    def triangles(self) -> np.ndarray:
+        """(T, 3) vertex indices of the triangles, whatever the mode (strips and fans expanded)."""
+        key = "triangles"
+        if key in self._cache:
+            return self._cache[key]
+        idx = self.indices if self.indices is not None else np.arange(self.vertex_count, dtype=np.uint32)
+        if self.mode == "triangles":
+            tris = idx[: len(idx) // 3 * 3].reshape(-1, 3)
+        elif self.mode in ("triangle_strip", "triangle_fan"):
+            runs = np.split(idx, np.nonzero(idx == RESTART)[0]) if self.restart else [idx]
+            out = []
+            for run in runs:
+                run = run[run != RESTART]
+                if len(run) < 3:
+                    continue
+                k = np.arange(len(run) - 2)
+                if self.mode == "triangle_strip":
+                    a, b, c = run[k], run[k + 1], run[k + 2]
+                    odd = (k % 2) == 1  # odd triangles are wound the other way: swap to keep CCW
+                    a2 = np.where(odd, b, a)
+                    b2 = np.where(odd, a, b)
+                    out.append(np.stack([a2, b2, c], axis=1))
+                else:
+                    out.append(np.stack([np.full_like(k, run[0]), run[k + 1], run[k + 2]], axis=1))
+            tris = np.concatenate(out) if out else np.zeros((0, 3), np.uint32)
+            tris = tris[(tris[:, 0] != tris[:, 1]) & (tris[:, 1] != tris[:, 2]) & (tris[:, 0] != tris[:, 2])]
+        else:
+            tris = np.zeros((0, 3), np.uint32)
+        self._cache[key] = tris.astype(np.uint32)
+        return self._cache[key]
+
+    @property
+    def triangle_count(self) -> int:
+        return len(self.triangles())
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        p = self.positions
+        return p.min(axis=0), p.max(axis=0)
+
+    # --- normals (C2.3) ----------------------------------------------------
+    def face_normals(self, normalize: bool = True) -> np.ndarray:
+        """Face normals by the cross product (v1 − v0) × (v2 − v0): CCW faces point out."""
+        t = self.triangles()
+        p = self.positions.astype(np.float64)
+        n = np.cross(p[t[:, 1]] - p[t[:, 0]], p[t[:, 2]] - p[t[:, 0]])
+        if normalize:
+            length = np.linalg.norm(n, axis=1, keepdims=True)
+            n = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+        return n
+
+    def with_smooth_normals(self) -> "Mesh":
+        """Vertex normals as the area-weighted sum of the adjacent faces' normals."""
+        t = self.triangles()
+        fn = self.face_normals(normalize=False)  # length = 2·area: area weighting for free
+        vn = np.zeros((self.vertex_count, 3))
+        for k in range(3):
+            np.add.at(vn, t[:, k], fn)
+        length = np.linalg.norm(vn, axis=1, keepdims=True)
+        vn = np.divide(vn, length, out=np.tile([0.0, 0.0, 1.0], (len(vn), 1)), where=length > 0)
+        attrs = dict(self.attributes, normal=vn)
+        return Mesh(attrs, self.indices, self.mode, self.name, self.restart)
+
+    def with_flat_normals(self) -> "Mesh":
+        """Unshared vertices, each carrying its face's normal (flat shading)."""
+        t = self.triangles().reshape(-1)
+        attrs = {k: v[t] for k, v in self.attributes.items()}
+        attrs["normal"] = np.repeat(self.face_normals(), 3, axis=0)
+        return Mesh(attrs, None, "triangles", self.name)
+
+    # --- topology checks (Exercise 2.1) ------------------------------------
+    def _welded_triangles(self) -> np.ndarray:
+        """Triangles on positions welded by value (attribute seams are not holes)."""
+        p = np.round(self.positions.astype(np.float64), 6)
+        _, inverse = np.unique(p, axis=0, return_inverse=True)
+        t = inverse.reshape(-1)[self.triangles()]
+        return t[(t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2])]
+
+    def edge_report(self) -> dict:
+        """Winding consistency and closedness, computed on welded positions."""
+        t = self._welded_triangles()
+        if len(t) == 0:
+            return {"consistent": True, "closed": False, "boundary_edges": 0, "nonmanifold_edges": 0,
+                    "inconsistent_edges": 0}
+        directed = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
+        und = np.sort(directed, axis=1)
+        _, und_counts = np.unique(und, axis=0, return_counts=True)
+        _, dir_counts = np.unique(directed, axis=0, return_counts=True)
+        # Two faces that share an edge are consistently wound iff they traverse it in opposite directions.
+        inconsistent = int(np.sum(dir_counts > 1))
+        return {
+            "consistent": inconsistent == 0,
+            "closed": bool(np.all(und_counts == 2)),
+            "boundary_edges": int(np.sum(und_counts == 1)),
+            "nonmanifold_edges": int(np.sum(und_counts > 2)),
+            "inconsistent_edges": inconsistent,
+        }
+
+    def is_winding_consistent(self) -> bool:
+        return self.edge_report()["consistent"]
+
+    def is_closed(self) -> bool:
+        return self.edge_report()["closed"]
+
+    def transformed(self, matrix: np.ndarray) -> "Mesh":
+        """A copy with positions (and normals, by the normal matrix) transformed."""
+        from ..transforms import normal_matrix, transform_points
+        attrs = dict(self.attributes)
+        attrs["position"] = transform_points(matrix, self.positions)
+        if "normal" in attrs:
+            n = attrs["normal"] @ normal_matrix(matrix).T
+            attrs["normal"] = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+        idx, mode = self.indices, self.mode
+        if np.linalg.det(np.asarray(matrix, dtype=np.float64)[:3, :3]) < 0 and mode in (
+                "triangles", "triangle_strip", "triangle_fan"):
+            # A mirroring matrix turns CCW faces CW: re-wind so front faces stay front (C3.5).
+            idx, mode = self.triangles()[:, [0, 2, 1]].reshape(-1), "triangles"
+        return Mesh(attrs, idx, mode, self.name, self.restart and mode == self.mode)
+
+    @staticmethod
+    def merge(meshes: list["Mesh"]) -> "Mesh":
+        """One triangle mesh from several (same attribute names)."""
+        names = set(meshes[0].attributes)
+        for m in meshes:
+            names &= set(m.attributes)
+        attrs = {k: np.concatenate([m.attributes[k] for m in meshes]) for k in names}
+        offs = np.cumsum([0] + [m.vertex_count for m in meshes[:-1]])
+        idx = np.concatenate([m.triangles().reshape(-1) + o for m, o in zip(meshes, offs)])
+        return Mesh(attrs, idx, "triangles")

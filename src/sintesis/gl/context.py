@@ -1,0 +1,105 @@
+"""The shared OpenGL context: headless EGL by default, created lazily once.
+
+Headless context creation is the most reported failure of every peer, so
+:func:`get_context` tries each way in turn and, when all fail, says what was
+tried, why each failed and what to install.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+
+import moderngl
+
+from ..errors import ContextError
+
+REQUIRE = 330
+_lock = threading.Lock()
+_context: moderngl.Context | None = None
+_backend: str | None = None
+
+
+def _attempts() -> list[tuple[str, dict]]:
+    forced = os.environ.get("SINTESIS_GL_BACKEND")
+    if forced:
+        return [(forced, {"backend": forced} if forced != "default" else {})]
+    tries: list[tuple[str, dict]] = [("egl device 0", {"backend": "egl", "device_index": 0})]
+    # Mesa's surfaceless platform (no GPU device exposed through EGL_EXT_device_enumeration).
+    tries.append(("egl surfaceless", {"backend": "egl"}))
+    if os.environ.get("DISPLAY"):
+        tries.append(("glx (DISPLAY)", {}))
+    return tries
+
+
+def get_context() -> moderngl.Context:
+    """Return the process's shared headless context, creating it on first use."""
+    global _context, _backend
+    if _context is not None:
+        return _context
+    with _lock:
+        if _context is not None:
+            return _context
+        failures = []
+        for label, kwargs in _attempts():
+            env_backup = os.environ.get("EGL_PLATFORM")
+            if label == "egl surfaceless":
+                os.environ["EGL_PLATFORM"] = "surfaceless"
+            try:
+                ctx = moderngl.create_standalone_context(require=REQUIRE, **kwargs)
+            except Exception as exc:  # glcontext raises plain Exceptions
+                failures.append(f"{label}: {str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__}")
+                continue
+            finally:
+                if label == "egl surfaceless":
+                    if env_backup is None:
+                        os.environ.pop("EGL_PLATFORM", None)
+                    else:
+                        os.environ["EGL_PLATFORM"] = env_backup
+            _context, _backend = ctx, label
+            return ctx
+        raise ContextError(
+            "no OpenGL 3.3 context could be created (tried " + "; ".join(failures) + "); "
+            "install Mesa's EGL and llvmpipe (Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 "
+            "libgl1-mesa-dri libopengl0) or an NVIDIA driver with EGL")
+
+
+def use_context(ctx: moderngl.Context, backend: str = "external") -> None:
+    """Make sintesis render with a context created elsewhere (a window's)."""
+    global _context, _backend
+    _context, _backend = ctx, backend
+
+
+def backend() -> str | None:
+    return _backend
+
+
+def check_error(ctx: moderngl.Context | None = None, what: str = "") -> None:
+    """Raise a :class:`ContextError` if the driver has recorded a GL error."""
+    ctx = ctx or get_context()
+    err = ctx.error
+    if err != "GL_NO_ERROR":
+        raise ContextError(f"OpenGL error {err}" + (f" after {what}" if what else ""))
+
+
+def info(ctx: moderngl.Context | None = None) -> dict:
+    """Vendor, renderer, versions, backend and the limits users ask about."""
+    ctx = ctx or get_context()
+    i = ctx.info
+    return {
+        "vendor": i["GL_VENDOR"],
+        "renderer": i["GL_RENDERER"],
+        "gl_version": i["GL_VERSION"],
+        "glsl_version": i.get("GL_SHADING_LANGUAGE_VERSION", ""),
+        "version_code": ctx.version_code,
+        "backend": _backend,
+        "max_texture_size": i["GL_MAX_TEXTURE_SIZE"],
+        "max_3d_texture_size": i["GL_MAX_3D_TEXTURE_SIZE"],
+        "max_texture_units": i["GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS"],
+        "max_samples": i["GL_MAX_SAMPLES"],
+        "max_viewport_dims": tuple(i["GL_MAX_VIEWPORT_DIMS"]),
+    }
+
+
+def is_llvmpipe(ctx: moderngl.Context | None = None) -> bool:
+    return "llvmpipe" in (ctx or get_context()).info["GL_RENDERER"]

@@ -1,0 +1,244 @@
+"""GLSL programs from ``.glsl`` files: ``#include``, ``#define`` injection, file:line errors.
+
+A program is named by its path under ``sintesis/shaders`` without the stage
+suffix: ``"materials/unlit"`` is ``materials/unlit.vert.glsl`` +
+``materials/unlit.frag.glsl`` (and ``.geom.glsl`` when present). Shared
+functions live in ``common/`` and are pulled in with ``#include "common/x.glsl"``.
+
+The preprocessor numbers every file it reads and emits ``#line L F`` so the
+driver's messages (``0:12(3): error …`` on Mesa, ``0(12) : error …`` on NVIDIA)
+can be mapped back to the original file and line: :class:`ShaderError`
+messages name the ``.glsl`` file, not the assembled source.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Mapping
+
+import moderngl
+import numpy as np
+
+from ..errors import ShaderError
+
+SHADER_DIR = Path(__file__).resolve().parent.parent / "shaders"
+VERSION = "#version 330 core"
+STAGES = {"vertex_shader": "vert", "fragment_shader": "frag", "geometry_shader": "geom"}
+_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+_VERSION = re.compile(r"^\s*#\s*version\b")
+MAX_INCLUDE_DEPTH = 16
+
+
+@dataclass
+class Source:
+    """Assembled GLSL text and the files its ``#line`` numbers refer to."""
+
+    text: str
+    files: list[Path] = field(default_factory=list)
+
+    def name(self, index: int) -> str:
+        if 0 <= index < len(self.files):
+            f = self.files[index]
+            try:
+                return str(f.relative_to(SHADER_DIR))
+            except ValueError:
+                return str(f)
+        return f"<string {index}>"
+
+
+def _resolve(name: str, including: Path | None, search: Iterable[Path]) -> Path:
+    candidates = []
+    if including is not None:
+        candidates.append(including.parent / name)
+    candidates += [Path(d) / name for d in search]
+    for c in candidates:
+        c = c.resolve()
+        allowed = [Path(d).resolve() for d in search]
+        if c.is_file() and any(c.is_relative_to(a) for a in allowed):
+            return c
+    where = f"{including}: " if including else ""
+    raise ShaderError(f"{where}#include \"{name}\": no such shader file (searched {', '.join(str(s) for s in search)})")
+
+
+def preprocess(path: Path, defines: Mapping[str, object] | None = None,
+               search: Iterable[Path] = (SHADER_DIR,)) -> Source:
+    """Assemble ``path`` with its includes; defines go right after ``#version``."""
+    search = [Path(s) for s in search]
+    src = Source("", [])
+    out: list[str] = [VERSION]
+    for k, v in (defines or {}).items():
+        if not re.fullmatch(r"[A-Za-z_]\w*", str(k)):
+            raise ShaderError(f"{path}: bad #define name {k!r}")
+        out.append(f"#define {k} {'' if v is True else v}".rstrip())
+    seen_stack: list[Path] = []
+
+    def emit(p: Path, depth: int) -> None:
+        if depth > MAX_INCLUDE_DEPTH or p in seen_stack:
+            raise ShaderError(f"{p}: #include cycle or nesting deeper than {MAX_INCLUDE_DEPTH}")
+        if p not in src.files:
+            src.files.append(p)
+        idx = src.files.index(p)
+        seen_stack.append(p)
+        try:
+            lines = p.read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ShaderError(f"{p}: cannot read shader file ({exc.__class__.__name__})") from None
+        out.append(f"#line 1 {idx}")
+        for n, line in enumerate(lines, start=1):
+            if _VERSION.match(line):
+                out.append("")  # the version comes first, once, from us
+                continue
+            m = _INCLUDE.match(line)
+            if m:
+                emit(_resolve(m.group(1), p, search), depth + 1)
+                out.append(f"#line {n + 1} {idx}")
+                continue
+            out.append(line)
+        seen_stack.pop()
+
+    emit(Path(path).resolve(), 0)
+    src.text = "\n".join(out) + "\n"
+    return src
+
+
+_MESSAGE = [re.compile(r"(?P<file>\d+):(?P<line>\d+)\((?P<col>\d+)\)"),   # Mesa
+            re.compile(r"(?P<file>\d+)\((?P<line>\d+)\)"),                 # NVIDIA
+            re.compile(r"ERROR: (?P<file>\d+):(?P<line>\d+)")]              # AMD / others
+
+
+def map_log(log: str, src: Source) -> str:
+    """Rewrite driver messages so they name the original file and line."""
+    lines = []
+    for raw in log.strip().splitlines():
+        for pat in _MESSAGE:
+            m = pat.search(raw)
+            if m:
+                raw = raw[:m.start()] + f"{src.name(int(m.group('file')))}:{m.group('line')}" + raw[m.end():]
+                break
+        lines.append(raw.strip())
+    return " | ".join(l for l in lines if l)
+
+
+def stage_paths(name: str, search: Iterable[Path] = (SHADER_DIR,)) -> dict[str, Path]:
+    stages = {}
+    for key, suffix in STAGES.items():
+        for d in search:
+            p = Path(d) / f"{name}.{suffix}.glsl"
+            if p.is_file():
+                stages[key] = p
+                break
+    if "vertex_shader" not in stages or "fragment_shader" not in stages:
+        raise ShaderError(f"shader program {name!r}: need {name}.vert.glsl and {name}.frag.glsl "
+                          f"under {', '.join(str(s) for s in search)}")
+    return stages
+
+
+class Program:
+    """A linked program with strict, by-name uniform access.
+
+    ``prog["name"] = value`` raises :class:`ShaderError` when the program has
+    no active uniform of that name (a misspelt name is not a silent no-op);
+    :meth:`set_if_present` is for values a renderer offers to every program.
+    Matrices in the book's row-major form are transposed once here.
+    """
+
+    def __init__(self, glprog: moderngl.Program, name: str):
+        self.gl = glprog
+        self.name = name
+        self._members = {k: glprog[k] for k in glprog}
+
+    def __contains__(self, key: str) -> bool:
+        return key in self._members
+
+    def __setitem__(self, key: str, value) -> None:
+        if key not in self._members:
+            raise ShaderError(f"shader program {self.name!r} has no active uniform {key!r} "
+                              f"(active: {', '.join(sorted(k for k, m in self._members.items() if isinstance(m, moderngl.Uniform))) or 'none'})")
+        _write(self._members[key], value)
+
+    def set_if_present(self, key: str, value) -> bool:
+        m = self._members.get(key)
+        if m is None:
+            return False
+        _write(m, value)
+        return True
+
+    def attribute(self, key: str):
+        m = self._members.get(key)
+        if not isinstance(m, moderngl.Attribute):
+            raise ShaderError(f"shader program {self.name!r} has no active attribute {key!r}")
+        return m
+
+    @property
+    def attributes(self) -> list[str]:
+        return [k for k, m in self._members.items() if isinstance(m, moderngl.Attribute)]
+
+    def bind_block(self, block: str, binding: int) -> bool:
+        m = self._members.get(block)
+        if isinstance(m, moderngl.UniformBlock):
+            m.binding = binding
+            return True
+        return False
+
+    def release(self) -> None:
+        self.gl.release()
+
+
+def _write(member, value) -> None:
+    if isinstance(member, moderngl.Uniform):
+        if isinstance(value, np.ndarray):
+            a = np.asarray(value, dtype=np.float32 if member.fmt.endswith("f") or "f" in member.fmt else None)
+            if a.ndim >= 2 and a.shape[-1] == a.shape[-2] and a.shape[-1] in (2, 3, 4):
+                a = np.swapaxes(a, -1, -2)  # row-major numpy → column-major GL
+            member.write(np.ascontiguousarray(a).tobytes())
+        else:
+            member.value = value
+    elif isinstance(member, moderngl.UniformBlock):
+        raise ShaderError(f"uniform block {member.name!r}: bind a buffer with bind_block, not a value")
+    else:
+        raise ShaderError(f"{member!r} is not a uniform")
+
+
+class ShaderLibrary:
+    """Compiles and caches programs for one context."""
+
+    def __init__(self, ctx: moderngl.Context, search: Iterable[Path] = ()):
+        self.ctx = ctx
+        self.search = [SHADER_DIR, *[Path(s) for s in search]]
+        self._cache: dict[tuple, Program] = {}
+
+    def get(self, name: str, defines: Mapping[str, object] | None = None,
+            varyings: tuple[str, ...] = ()) -> Program:
+        key = (name, tuple(sorted((defines or {}).items())), varyings)
+        prog = self._cache.get(key)
+        if prog is None:
+            prog = self._cache[key] = self.build(name, defines, varyings)
+        return prog
+
+    def build(self, name: str, defines: Mapping[str, object] | None = None,
+              varyings: tuple[str, ...] = ()) -> Program:
+        sources = {k: preprocess(p, defines, self.search) for k, p in stage_paths(name, self.search).items()}
+        return compile_sources(self.ctx, sources, name, varyings)
+
+    def release(self) -> None:
+        for p in self._cache.values():
+            p.release()
+        self._cache.clear()
+
+
+def compile_sources(ctx: moderngl.Context, sources: Mapping[str, Source], name: str,
+                    varyings: tuple[str, ...] = ()) -> Program:
+    try:
+        glprog = ctx.program(**{k: s.text for k, s in sources.items()}, varyings=varyings or ())
+    except moderngl.Error as exc:
+        # moderngl: "GLSL Compiler failed\n\n<stage>\n=====\n<driver log>" (or "Linker").
+        parts = str(exc).split("\n")
+        kind = "link" if "Linker" in parts[0] else "compile"
+        stage = parts[2].strip() if len(parts) > 2 else ""
+        body = "\n".join(parts[4:]) if len(parts) > 4 else str(exc)
+        src = sources.get(stage) or next(iter(sources.values()))
+        label = f" in {STAGES[stage]} stage" if stage in STAGES else ""
+        raise ShaderError(f"{name}: GLSL {kind} error{label}: {map_log(body, src)}") from None
+    return Program(glprog, name)

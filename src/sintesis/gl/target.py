@@ -1,0 +1,139 @@
+"""Render targets: colour + depth-stencil, optionally multisampled, and readback.
+
+Every output path (PNG, numpy, video, window) draws into a :class:`RenderTarget`
+and then resolves and reads back (or blits). The depth-stencil attachment is a
+``DEPTH24_STENCIL8`` renderbuffer made by direct GL calls, because moderngl's
+own depth attachments carry no stencil; the framebuffer object is assembled
+with direct calls too and wrapped by moderngl (``detect_framebuffer``) so all
+drawing still goes through moderngl.
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+import moderngl
+import numpy as np
+
+from . import _glcalls as glc
+from .state import clear_stencil
+from ..errors import ContextError, ParameterError
+
+
+class RenderTarget:
+    """An offscreen framebuffer the size of the image, with its own resolve target."""
+
+    def __init__(self, ctx: moderngl.Context, width: int, height: int, samples: int = 0,
+                 dtype: str = "f1"):
+        if width < 1 or height < 1:
+            raise ParameterError(f"render target size must be positive, got {width}x{height}")
+        limit = min(ctx.info["GL_MAX_TEXTURE_SIZE"], *ctx.info["GL_MAX_VIEWPORT_DIMS"])
+        if width > limit or height > limit:
+            raise ParameterError(f"render target {width}x{height} exceeds this GL's limit of {limit} pixels a side")
+        max_samples = ctx.info["GL_MAX_SAMPLES"]
+        if samples < 0:
+            raise ParameterError(f"samples must be ≥ 0, got {samples}")
+        self.requested_samples = samples
+        self.samples = min(samples, max_samples) if samples > 1 else 0
+        self.ctx, self.size, self.dtype = ctx, (width, height), dtype
+        gl = glc.lib()
+        self._rbos: list[int] = []
+        self._fbos: list[int] = []
+        if self.samples:
+            self.color = ctx.renderbuffer((width, height), 4, samples=self.samples, dtype=dtype)
+            self.fbo = self._assemble(self.color.glo, glc.RENDERBUFFER, self.samples)
+            self.resolve_texture = ctx.texture((width, height), 4, dtype=dtype)
+            self.resolve_depth = ctx.depth_texture((width, height))
+            self.resolve_fbo = ctx.framebuffer(self.resolve_texture, self.resolve_depth)
+        else:
+            self.color = ctx.texture((width, height), 4, dtype=dtype)
+            self.fbo = self._assemble(self.color.glo, glc.TEXTURE_2D, 0)
+            self.resolve_texture, self.resolve_fbo, self.resolve_depth = self.color, self.fbo, None
+        del gl
+
+    def _assemble(self, color_glo: int, color_kind: int, samples: int) -> moderngl.Framebuffer:
+        gl = glc.lib()
+        w, h = self.size
+        rb = glc.gen_renderbuffer()
+        self._rbos.append(rb)
+        gl.glBindRenderbuffer(glc.RENDERBUFFER, rb)
+        if samples:
+            gl.glRenderbufferStorageMultisample(glc.RENDERBUFFER, samples, glc.DEPTH24_STENCIL8, w, h)
+        else:
+            gl.glRenderbufferStorage(glc.RENDERBUFFER, glc.DEPTH24_STENCIL8, w, h)
+        gl.glBindRenderbuffer(glc.RENDERBUFFER, 0)
+        fb = glc.gen_framebuffer()
+        self._fbos.append(fb)
+        gl.glBindFramebuffer(glc.FRAMEBUFFER, fb)
+        if color_kind == glc.TEXTURE_2D:
+            gl.glFramebufferTexture2D(glc.FRAMEBUFFER, glc.COLOR_ATTACHMENT0, glc.TEXTURE_2D, color_glo, 0)
+        else:
+            gl.glFramebufferRenderbuffer(glc.FRAMEBUFFER, glc.COLOR_ATTACHMENT0, glc.RENDERBUFFER, color_glo)
+        gl.glFramebufferRenderbuffer(glc.FRAMEBUFFER, glc.DEPTH_STENCIL_ATTACHMENT, glc.RENDERBUFFER, rb)
+        status = gl.glCheckFramebufferStatus(glc.FRAMEBUFFER)
+        if status != glc.FRAMEBUFFER_COMPLETE:
+            raise ContextError(f"framebuffer incomplete (status 0x{status:X}) for {w}x{h}, samples={samples}")
+        fbo = self.ctx.detect_framebuffer(fb)
+        self.ctx.screen.use() if self.ctx.screen else None
+        return fbo
+
+    @property
+    def width(self) -> int:
+        return self.size[0]
+
+    @property
+    def height(self) -> int:
+        return self.size[1]
+
+    def use(self) -> None:
+        self.fbo.use()
+        self.ctx.viewport = (0, 0, *self.size)
+
+    def clear(self, color=(0.0, 0.0, 0.0, 1.0), depth: float = 1.0, stencil: int = 0) -> None:
+        self.use()
+        c = tuple(color) + (1.0,) * (4 - len(color))
+        self.fbo.clear(*c, depth=depth)
+        clear_stencil(stencil)
+
+    def resolve(self) -> None:
+        if self.samples:
+            self.ctx.copy_framebuffer(self.resolve_fbo, self.fbo)
+
+    def texture(self) -> moderngl.Texture:
+        """The resolved colour as a texture (for post-processing passes)."""
+        self.resolve()
+        return self.resolve_texture
+
+    def read(self) -> np.ndarray:
+        """Resolve and read back RGBA: (height, width, 4), first row = top of the image."""
+        self.resolve()
+        dtype = np.uint8 if self.dtype == "f1" else np.float32
+        raw = self.resolve_fbo.read(components=4, dtype=self.dtype, alignment=1)
+        return np.frombuffer(raw, dtype=dtype).reshape(self.size[1], self.size[0], 4)[::-1].copy()
+
+    def read_depth(self) -> np.ndarray:
+        """Window-space depth in [0, 1], (height, width), first row = top (single-sampled only)."""
+        if self.samples:
+            raise ParameterError("read_depth needs a single-sampled target")
+        raw = self.fbo.read(components=1, attachment=-1, dtype="f4", alignment=1)
+        return np.frombuffer(raw, dtype=np.float32).reshape(self.size[1], self.size[0])[::-1].copy()
+
+    def release(self) -> None:
+        for obj in (self.color, self.resolve_texture, self.resolve_depth, self.resolve_fbo):
+            if obj is not None and obj is not self.fbo:
+                try:
+                    obj.release()
+                except Exception:
+                    pass
+        for fb in self._fbos:
+            glc.delete_framebuffer(fb)
+        for rb in self._rbos:
+            glc.delete_renderbuffer(rb)
+        self._fbos.clear()
+        self._rbos.clear()
+
+    def __enter__(self) -> "RenderTarget":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.release()

@@ -1,0 +1,115 @@
+"""Reading and writing images: PNG, JPEG, … through Pillow, and the book's raw ``.rgb``.
+
+Arrays are (height, width, channels) uint8 with the first row at the top of
+the image (how files and numpy see images). GL's first row is the bottom: the
+GL layer flips once, at upload and readback. Writes are atomic.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ._atomic import atomic_path
+from .errors import ImageError
+
+MAX_PIXELS = 16384 * 16384
+
+
+def read_image(path: str | Path, width: int | None = None, height: int | None = None,
+               channels: int | None = None) -> np.ndarray:
+    """Read an image file to a uint8 array (H, W, C).
+
+    ``.rgb`` files are the raw RGB bytes of Listing 6.1 and need ``width`` and
+    ``height``. ``channels`` (1, 3 or 4) converts on the way in.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise ImageError(f"{p}: no such image file")
+    if p.suffix.lower() == ".rgb":
+        if width is None or height is None:
+            raise ImageError(f"{p}: a raw .rgb file needs its width and height")
+        data = p.read_bytes()
+        if len(data) != width * height * 3:
+            raise ImageError(f"{p}: raw .rgb has {len(data)} bytes, expected {width}×{height}×3 = {width * height * 3}")
+        a = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3)
+    else:
+        from PIL import Image, UnidentifiedImageError
+        Image.MAX_IMAGE_PIXELS = MAX_PIXELS
+        try:
+            with Image.open(p) as im:
+                im.load()
+                if im.mode in ("RGBA", "LA", "PA") or "transparency" in im.info:
+                    mode = "RGBA"
+                elif im.mode in ("1", "L", "I", "I;16", "F"):
+                    mode = "L"
+                else:
+                    mode = "RGB"
+                a = np.asarray(im.convert(mode))
+        except (UnidentifiedImageError, OSError, ValueError, Image.DecompressionBombError) as exc:
+            raise ImageError(f"{p}: not a readable image ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})") from None
+    if a.ndim == 2:
+        a = a[:, :, None]
+    if channels is not None and a.shape[2] != channels:
+        a = convert_channels(a, channels)
+    return np.ascontiguousarray(a)
+
+
+def convert_channels(a: np.ndarray, channels: int) -> np.ndarray:
+    c = a.shape[2]
+    if c == channels:
+        return a
+    rgb = np.repeat(a[..., :1], 3, axis=2) if c in (1, 2) else a[..., :3]
+    alpha = a[..., 3:4] if c == 4 else (a[..., 1:2] if c == 2 else np.full(a.shape[:2] + (1,), 255, np.uint8))
+    if channels == 1:
+        return np.round(rgb.astype(np.float32) @ np.array([0.2126, 0.7152, 0.0722], np.float32))[..., None].astype(np.uint8)
+    if channels == 3:
+        return np.ascontiguousarray(rgb)
+    if channels == 4:
+        return np.concatenate([rgb, alpha], axis=2)
+    raise ImageError(f"channels must be 1, 3 or 4, got {channels}")
+
+
+def to_uint8(image: np.ndarray) -> np.ndarray:
+    a = np.asarray(image)
+    if a.dtype == np.uint8:
+        return a
+    if np.issubdtype(a.dtype, np.floating):
+        return np.round(np.clip(a, 0.0, 1.0) * 255.0).astype(np.uint8)
+    raise ImageError(f"image arrays must be uint8 or float, got {a.dtype}")
+
+
+def write_image(path: str | Path, image: np.ndarray) -> Path:
+    """Write (H, W[, C]) uint8 or float [0, 1] to PNG/JPEG/… or raw ``.rgb``; atomic."""
+    p = Path(path)
+    a = to_uint8(image)
+    if a.ndim == 2:
+        a = a[:, :, None]
+    if a.ndim != 3 or a.shape[2] not in (1, 3, 4):
+        raise ImageError(f"{p}: expected an (H, W, 1|3|4) image, got shape {a.shape}")
+    with atomic_path(p) as tmp:
+        if p.suffix.lower() == ".rgb":
+            tmp.write_bytes(np.ascontiguousarray(convert_channels(a, 3)).tobytes())
+        else:
+            from PIL import Image
+            if p.suffix.lower() in (".jpg", ".jpeg") and a.shape[2] == 4:
+                a = a[..., :3]
+            im = Image.fromarray(a[..., 0] if a.shape[2] == 1 else a)
+            try:
+                fmt = Image.registered_extensions().get(p.suffix.lower())
+                if fmt is None:
+                    raise ImageError(f"{p}: unknown image format {p.suffix!r} (use .png, .jpg, .bmp, .tif or .rgb)")
+                im.save(tmp, format=fmt)
+            except (OSError, ValueError, KeyError) as exc:
+                raise ImageError(f"{p}: cannot write image ({exc})") from None
+    return p
+
+
+def png_bytes(image: np.ndarray) -> bytes:
+    """PNG-encoded bytes (for notebooks' ``_repr_png_``)."""
+    import io
+    from PIL import Image
+    buf = io.BytesIO()
+    Image.fromarray(to_uint8(image)).save(buf, format="PNG")
+    return buf.getvalue()

@@ -1,0 +1,226 @@
+"""The book's geometric transformations (chapters 3, 4 and 7), in numpy.
+
+Conventions (as in the book and GLM): column vectors, ``q = M @ p``,
+composition right to left (``M = T @ R @ S`` scales first), right-handed world,
+camera looking down −Z, clip-space depth −1..1 (GLM's ``perspectiveRH_NO``).
+Angles in radians. Every function returns a float32 (4, 4) array (the normal
+matrix is (3, 3)); matrices are transposed once, at upload to GL.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .errors import ParameterError
+
+__all__ = [
+    "identity", "translate", "scale", "rotate_x", "rotate_y", "rotate_z", "rotate",
+    "rotate_axis_angle", "look_at", "ortho", "perspective", "viewport", "normal_matrix",
+    "mirror", "planar_shadow", "transform_points",
+]
+
+
+def _vec3(v: ArrayLike, name: str) -> np.ndarray:
+    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise ParameterError(f"{name}: expected 3 finite numbers, got {v!r}")
+    return a
+
+
+def identity() -> np.ndarray:
+    return np.eye(4, dtype=np.float32)
+
+
+def translate(t: ArrayLike) -> np.ndarray:
+    """Translation by t (eq 3.2; the book prints zeros on the diagonal, see Errata)."""
+    m = np.eye(4)
+    m[:3, 3] = _vec3(t, "translate")
+    return m.astype(np.float32)
+
+
+def scale(s: ArrayLike) -> np.ndarray:
+    """Scale by (sx, sy, sz) (eq 3.3); a single number scales uniformly."""
+    a = np.asarray(s, dtype=np.float64).reshape(-1)
+    if a.size == 1:
+        a = np.repeat(a, 3)
+    a = _vec3(a, "scale")
+    return np.diag([*a, 1.0]).astype(np.float32)
+
+
+def rotate_x(angle: float) -> np.ndarray:
+    """Rotation about X by angle radians (eq 3.6), counter-clockwise seen from +X."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]], dtype=np.float32)
+
+
+def rotate_y(angle: float) -> np.ndarray:
+    """Rotation about Y (eq 3.7)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1]], dtype=np.float32)
+
+
+def rotate_z(angle: float) -> np.ndarray:
+    """Rotation about Z (eq 3.8)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], dtype=np.float32)
+
+
+def rotate(angle: float, axis: ArrayLike) -> np.ndarray:
+    """Rotation by angle about an arbitrary axis through the origin (section 3.4).
+
+    The book's method: build an orthonormal basis (u, v, w) with w along the
+    axis, change to that basis (rows of M), rotate about its Z, change back:
+    ``R = Mᵀ · R_z(angle) · M``. It equals the usual axis–angle rotation.
+    """
+    w = _vec3(axis, "rotate axis")
+    n = np.linalg.norm(w)
+    if n == 0.0:
+        raise ParameterError("rotate: the axis must not be the zero vector")
+    w = w / n
+    # A vector not parallel to w, to start the basis (the book picks the
+    # coordinate axis with the smallest component of w).
+    helper = np.zeros(3)
+    helper[np.argmin(np.abs(w))] = 1.0
+    u = np.cross(helper, w)
+    u /= np.linalg.norm(u)
+    v = np.cross(w, u)
+    basis = np.eye(4)
+    basis[0, :3], basis[1, :3], basis[2, :3] = u, v, w
+    r = basis.T @ rotate_z(angle).astype(np.float64) @ basis
+    return r.astype(np.float32)
+
+
+def rotate_axis_angle(angle: float, axis: ArrayLike) -> np.ndarray:
+    """Rodrigues' formula; the closed form :func:`rotate` must agree with."""
+    w = _vec3(axis, "rotate axis")
+    w = w / np.linalg.norm(w)
+    x, y, z = w
+    c, s, t = np.cos(angle), np.sin(angle), 1 - np.cos(angle)
+    m = np.eye(4)
+    m[:3, :3] = [[t * x * x + c, t * x * y - s * z, t * x * z + s * y],
+                 [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
+                 [t * x * z - s * y, t * y * z + s * x, t * z * z + c]]
+    return m.astype(np.float32)
+
+
+def look_at(eye: ArrayLike, target: ArrayLike, up: ArrayLike) -> np.ndarray:
+    """Camera (view) matrix of eq 4.1: world to eye coordinates, looking down −Z."""
+    e, c, u = _vec3(eye, "eye"), _vec3(target, "target"), _vec3(up, "up")
+    f = c - e
+    if np.linalg.norm(f) == 0.0:
+        raise ParameterError("look_at: eye and target are the same point")
+    f /= np.linalg.norm(f)
+    s = np.cross(f, u)
+    if np.linalg.norm(s) < 1e-9 * max(1.0, np.linalg.norm(u)):
+        raise ParameterError("look_at: up is parallel to the view direction (or zero)")
+    s /= np.linalg.norm(s)
+    v = np.cross(s, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = s, v, -f
+    m[:3, 3] = -m[:3, :3] @ e
+    return m.astype(np.float32)
+
+
+def ortho(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
+    """Parallel projection of eq 4.2 (GLM ``orthoRH_NO``)."""
+    if right == left or top == bottom or far == near:
+        raise ParameterError("ortho: left≠right, bottom≠top and near≠far are required")
+    m = np.eye(4)
+    m[0, 0] = 2.0 / (right - left)
+    m[1, 1] = 2.0 / (top - bottom)
+    m[2, 2] = -2.0 / (far - near)
+    m[0, 3] = -(right + left) / (right - left)
+    m[1, 3] = -(top + bottom) / (top - bottom)
+    m[2, 3] = -(far + near) / (far - near)
+    return m.astype(np.float32)
+
+
+def perspective(fovy: float, aspect: float, near: float, far: float) -> np.ndarray:
+    """Perspective projection (eq 4.3 corrected, see Errata; GLM ``perspectiveRH_NO``).
+
+    ``fovy`` is the full vertical angle in radians; f = 1/tan(fovy/2),
+    m00 = f/aspect, m11 = f.
+    """
+    if not 0.0 < fovy < np.pi:
+        raise ParameterError(f"perspective: fovy must be in (0, 180) degrees, got {np.degrees(fovy):g}")
+    if aspect <= 0:
+        raise ParameterError(f"perspective: aspect must be > 0, got {aspect:g}")
+    if near <= 0:
+        raise ParameterError(f"perspective: near must be > 0, got {near:g}")
+    if far <= near:
+        raise ParameterError(f"perspective: far must be > near, got near={near:g} far={far:g}")
+    f = 1.0 / np.tan(fovy / 2.0)
+    m = np.zeros((4, 4))
+    m[0, 0] = f / aspect
+    m[1, 1] = f
+    m[2, 2] = -(far + near) / (far - near)
+    m[2, 3] = -2.0 * far * near / (far - near)
+    m[3, 2] = -1.0
+    return m.astype(np.float32)
+
+
+def viewport(x: float, y: float, width: float, height: float) -> np.ndarray:
+    """Window transform (eq 4.4 in OpenGL's form, see Errata).
+
+    Maps NDC to window coordinates: x_w = (x_ndc + 1)·width/2 + x, likewise y;
+    depth −1..1 to 0..1. The book's (n−1)/2 form puts pixel centres on
+    integers; OpenGL puts them at +0.5, which is what this follows.
+    """
+    m = np.eye(4)
+    m[0, 0], m[0, 3] = width / 2.0, x + width / 2.0
+    m[1, 1], m[1, 3] = height / 2.0, y + height / 2.0
+    m[2, 2], m[2, 3] = 0.5, 0.5
+    return m.astype(np.float32)
+
+
+def normal_matrix(m: ArrayLike) -> np.ndarray:
+    """Normal matrix: transpose of the adjugate of the upper 3×3 (Listing 3.1).
+
+    Equal to the inverse transpose up to the factor det(M), which the shader's
+    normalisation removes; unlike the inverse it exists for singular matrices
+    (a scale of zero flattens a mesh, its normals still point somewhere).
+    """
+    a = np.asarray(m, dtype=np.float64)[:3, :3]
+    # The cofactor matrix; adj(A) = cof(A)ᵀ, so transpose(adj(A)) = cof(A).
+    cof = np.empty((3, 3))
+    cof[0] = np.cross(a[1], a[2])
+    cof[1] = np.cross(a[2], a[0])
+    cof[2] = np.cross(a[0], a[1])
+    # cof rows computed this way are columns of the adjugate; keep the sign of
+    # det so a mirrored model keeps its outward normals.
+    return cof.astype(np.float32)
+
+
+def mirror(point: ArrayLike, normal: ArrayLike) -> np.ndarray:
+    """Reflection through the plane with the given point and normal (eq 7.3)."""
+    p = _vec3(point, "mirror point")
+    n = _vec3(normal, "mirror normal")
+    if np.linalg.norm(n) == 0:
+        raise ParameterError("mirror: the plane normal must not be zero")
+    n = n / np.linalg.norm(n)
+    d = -n @ p
+    m = np.eye(4)
+    m[:3, :3] -= 2.0 * np.outer(n, n)
+    m[:3, 3] = -2.0 * d * n
+    return m.astype(np.float32)
+
+
+def planar_shadow(light: ArrayLike, plane: ArrayLike) -> np.ndarray:
+    """Shadow matrix of eq 7.4: projects points from a light onto a plane.
+
+    ``light`` is homogeneous (x, y, z, w): w = 1 for a point light, w = 0 for
+    a directional light (then xyz is the direction towards the light).
+    ``plane`` is (a, b, c, d) with a·x + b·y + c·z + d = 0.
+    """
+    lt = np.asarray(light, dtype=np.float64).reshape(4)
+    pl = np.asarray(plane, dtype=np.float64).reshape(4)
+    m = (pl @ lt) * np.eye(4) - np.outer(lt, pl)
+    return m.astype(np.float32)
+
+
+def transform_points(m: ArrayLike, points: ArrayLike) -> np.ndarray:
+    """Apply a 4×4 matrix to (N, 3) points, with the perspective division."""
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    h = np.c_[p, np.ones(len(p))] @ np.asarray(m, dtype=np.float64).T
+    return h[:, :3] / h[:, 3:4]
