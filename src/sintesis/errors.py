@@ -37,6 +37,10 @@ class ParameterError(SintesisError):
     """A value passed through the API or the command line is out of range."""
 
 
+class CurveError(ParameterError):
+    """Control points, parameters or a patch grid do not fit the curve or surface (chapter 11)."""
+
+
 def where(file: object | None, key: str | None = None) -> str:
     """Format the 'file: key: ' prefix of an error message."""
     parts = [str(p) for p in (file, key) if p not in (None, "")]

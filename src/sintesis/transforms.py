@@ -69,25 +69,26 @@ def rotate_z(angle: float) -> np.ndarray:
 def rotate(angle: float, axis: ArrayLike) -> np.ndarray:
     """Rotation by angle about an arbitrary axis through the origin (section 3.4).
 
-    The book's method: build an orthonormal basis (u, v, w) with w along the
-    axis, change to that basis (rows of M), rotate about its Z, change back:
-    ``R = Mᵀ · R_z(angle) · M``. It equals the usual axis–angle rotation.
+    The book's method (eqs 3.9, 3.10): a change of basis R whose rows are d
+    (the unit axis), e ⊥ d and f = d × e takes d to the X axis; rotate about X
+    and change back: ``R_d(φ) = Rᵀ · R_x(φ) · R``. e comes from d by zeroing
+    its smallest component, swapping the other two and negating one. It equals
+    the usual axis–angle (Rodrigues) rotation.
     """
-    w = _vec3(axis, "rotate axis")
-    n = np.linalg.norm(w)
+    d = _vec3(axis, "rotate axis")
+    n = np.linalg.norm(d)
     if n == 0.0:
         raise ParameterError("rotate: the axis must not be the zero vector")
-    w = w / n
-    # A vector not parallel to w, to start the basis (the book picks the
-    # coordinate axis with the smallest component of w).
-    helper = np.zeros(3)
-    helper[np.argmin(np.abs(w))] = 1.0
-    u = np.cross(helper, w)
-    u /= np.linalg.norm(u)
-    v = np.cross(w, u)
+    d = d / n
+    k = int(np.argmin(np.abs(d)))
+    i, j = [x for x in range(3) if x != k]
+    e = np.zeros(3)
+    e[i], e[j] = -d[j], d[i]
+    e /= np.linalg.norm(e)
+    f = np.cross(d, e)
     basis = np.eye(4)
-    basis[0, :3], basis[1, :3], basis[2, :3] = u, v, w
-    r = basis.T @ rotate_z(angle).astype(np.float64) @ basis
+    basis[0, :3], basis[1, :3], basis[2, :3] = d, e, f
+    r = basis.T @ rotate_x(angle).astype(np.float64) @ basis
     return r.astype(np.float32)
 
 

@@ -1,0 +1,103 @@
+"""GPU meshes made lazily from plain :class:`~sintesis.geometry.Mesh` data, cached, released by their owner.
+
+One vertex buffer per attribute and one index buffer per mesh; a vertex array
+per (mesh, program) pair binds the attributes the program actually uses
+(``in_<name>``). Attributes a program wants but the mesh lacks are given a
+constant default, so one program serves meshes with and without colours.
+"""
+
+from __future__ import annotations
+
+import weakref
+
+import moderngl
+import numpy as np
+
+from ..errors import ShaderError
+from ..geometry.mesh import Mesh
+from .shaders import Program
+
+MODES = {
+    "points": moderngl.POINTS, "lines": moderngl.LINES, "line_strip": moderngl.LINE_STRIP,
+    "line_loop": moderngl.LINE_LOOP, "triangles": moderngl.TRIANGLES,
+    "triangle_strip": moderngl.TRIANGLE_STRIP, "triangle_fan": moderngl.TRIANGLE_FAN,
+}
+
+
+class GpuMesh:
+    def __init__(self, ctx: moderngl.Context, mesh: Mesh):
+        self.ctx, self.mode, self.restart = ctx, MODES[mesh.mode], mesh.restart
+        self.buffers = {k: ctx.buffer(np.ascontiguousarray(v, dtype="f4").tobytes()) for k, v in mesh.attributes.items()}
+        self.components = {k: v.shape[1] for k, v in mesh.attributes.items()}
+        self.index = ctx.buffer(mesh.indices.tobytes()) if mesh.indices is not None else None
+        self.count = len(mesh.indices) if mesh.indices is not None else mesh.vertex_count
+        self.vaos: dict[int, moderngl.VertexArray] = {}
+
+    def vao(self, program: Program) -> moderngl.VertexArray:
+        key = id(program.gl)
+        v = self.vaos.get(key)
+        if v is None:
+            content = []
+            for attr in program.attributes:
+                name = attr.removeprefix("in_")
+                if name in self.buffers:
+                    content.append((self.buffers[name], f"{self.components[name]}f", attr))
+                elif attr.startswith("in_instance") or attr.startswith("inst_"):
+                    continue  # per-instance attributes are bound by the caller
+                elif name != "position":
+                    continue  # a constant default is set below
+                else:
+                    raise ShaderError(f"program {program.name!r} needs attribute {attr!r}, the mesh has none")
+            v = self.ctx.vertex_array(program.gl, content, self.index, index_element_size=4)
+            self.vaos[key] = v
+        return v
+
+    def render(self, program: Program, mode: int | None = None, instances: int = 1) -> None:
+        from .state import primitive_restart
+        if self.restart:
+            primitive_restart(True)
+        self.vao(program).render(mode if mode is not None else self.mode, vertices=self.count, instances=instances)
+        if self.restart:
+            primitive_restart(False)
+
+    def release(self) -> None:
+        for v in self.vaos.values():
+            v.release()
+        for b in self.buffers.values():
+            b.release()
+        if self.index is not None:
+            self.index.release()
+        self.vaos.clear()
+        self.buffers.clear()
+
+
+class MeshCache:
+    """GPU meshes for the mesh objects a renderer has seen; freed with the renderer."""
+
+    def __init__(self, ctx: moderngl.Context):
+        self.ctx = ctx
+        self._gpu: dict[int, tuple[weakref.ref, GpuMesh]] = {}
+
+    def get(self, mesh: Mesh) -> GpuMesh:
+        key = id(mesh)
+        hit = self._gpu.get(key)
+        if hit is not None and hit[0]() is mesh:
+            return hit[1]
+        if hit is not None:
+            hit[1].release()
+        g = GpuMesh(self.ctx, mesh)
+        self._gpu[key] = (weakref.ref(mesh), g)
+        return g
+
+    def prune(self) -> None:
+        """Free GPU meshes whose mesh data is gone."""
+        for k in [k for k, (ref, _) in self._gpu.items() if ref() is None]:
+            self._gpu.pop(k)[1].release()
+
+    def release(self) -> None:
+        for _, g in self._gpu.values():
+            g.release()
+        self._gpu.clear()
+
+    def __len__(self) -> int:
+        return len(self._gpu)

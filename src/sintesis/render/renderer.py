@@ -1,0 +1,248 @@
+"""The renderer: one path from a scene to pixels.
+
+For each view: clear, then the passes in order — opaque objects, transparent
+objects back to front (Listing 7.1), wireframe overlays — into the
+renderer's own :class:`~sintesis.gl.target.RenderTarget` (colour + depth +
+stencil, optionally multisampled), then resolve and read back. Techniques of
+later chapters are passes too: they receive a :class:`Frame` and call
+:meth:`Renderer.draw_item` with the state they need.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+import moderngl
+import numpy as np
+
+from .. import transforms as T
+from ..errors import ParameterError
+from ..gl.context import get_context
+from ..gl.resources import MeshCache
+from ..gl.shaders import Program, ShaderLibrary
+from ..gl.state import gl_state
+from ..gl.target import RenderTarget
+from ..scene.camera import Camera
+from ..scene.scene import DrawItem, Scene, View
+from .lights import BLOCK_SIZE, MAX_LIGHTS, pack_lights
+
+LIGHTS_BINDING = 0
+_TRIANGLE_MODES = ("triangles", "triangle_strip", "triangle_fan")
+
+
+@dataclass
+class Frame:
+    """What a pass needs to draw one view of a scene."""
+
+    scene: Scene
+    items: list[DrawItem]
+    camera: Camera
+    view: np.ndarray
+    projection: np.ndarray
+    viewport: tuple[int, int, int, int]
+    env: dict[str, float]
+    time: float
+    target: RenderTarget
+    data: dict[str, Any] = field(default_factory=dict)  # scratch space passes share
+
+
+# A pass: a callable (renderer, frame) -> None. Technique modules register
+# theirs for the scene sections they handle (mirrors, shadows, …).
+PassFn = Callable[["Renderer", Frame], None]
+SCENE_PASSES: list[tuple[str, PassFn]] = []  # (extras key, pass), run before the opaque pass
+
+
+class Renderer:
+    """Draws scenes offscreen and returns images.
+
+    Parameters
+    ----------
+    width, height : image size in pixels.
+    samples : multisample count requested (0 = off); :attr:`samples` is what was obtained.
+    """
+
+    def __init__(self, width: int = 800, height: int = 600, samples: int = 0,
+                 ctx: moderngl.Context | None = None):
+        self.ctx = ctx or get_context()
+        self.shaders = ShaderLibrary(self.ctx)
+        self.meshes = MeshCache(self.ctx)
+        self.target = RenderTarget(self.ctx, int(width), int(height), samples)
+        self.lights_ubo = self.ctx.buffer(reserve=BLOCK_SIZE)
+        self.resources: dict[str, Any] = {}  # per-technique GPU objects, released with the renderer
+        self._released = False
+
+    # --- lifetime ----------------------------------------------------------
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.target.size
+
+    @property
+    def samples(self) -> int:
+        return self.target.samples
+
+    def resize(self, width: int, height: int, samples: int | None = None) -> None:
+        s = self.target.requested_samples if samples is None else samples
+        if (width, height) == self.target.size and s == self.target.requested_samples:
+            return
+        self.target.release()
+        self.target = RenderTarget(self.ctx, int(width), int(height), s)
+
+    def release(self) -> None:
+        if self._released:
+            return
+        self._released = True
+        for r in self.resources.values():
+            if hasattr(r, "release"):
+                r.release()
+        self.resources.clear()
+        self.meshes.release()
+        self.shaders.release()
+        self.target.release()
+        self.lights_ubo.release()
+
+    def __enter__(self) -> "Renderer":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.release()
+
+    # --- the frame ---------------------------------------------------------
+    def render(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
+               camera: Camera | None = None) -> np.ndarray:
+        """Draw ``scene`` at ``time`` and return RGBA uint8 (height, width, 4), first row at the top."""
+        self.draw(scene, time, overrides, camera)
+        image = self.target.read()
+        if scene.post:
+            from ..imaging import apply_post  # chapter 9
+            image = apply_post(image, scene.post)
+        return image
+
+    def draw(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
+             camera: Camera | None = None, target: RenderTarget | None = None) -> None:
+        """Draw into ``target`` (the renderer's own by default) without reading back."""
+        target = target or self.target
+        env = scene.env(time, overrides)
+        items = scene.collect(env=env)
+        target.clear(tuple(scene.background) + (1.0,))
+        views = [View(camera, fit=False)] if camera is not None else (scene.views or [View(scene.camera, fit=scene.fit)])
+        w, h = target.size
+        for view in views:
+            x, y, vw, vh = view.rect
+            vp = (int(round(x * w)), int(round(y * h)), max(1, int(round(vw * w))), max(1, int(round(vh * h))))
+            aspect = vp[2] / vp[3]
+            cam = view.camera
+            if view.fit:
+                cam = cam.fit(*scene.bounds(items=items), aspect=aspect)
+            frame = Frame(scene, items, cam, cam.view_matrix(), cam.projection_matrix(aspect), vp, env,
+                          float(time), target)
+            self.draw_frame(frame)
+        self.ctx.scissor = None
+
+    def draw_frame(self, frame: Frame) -> None:
+        ctx = self.ctx
+        frame.target.use()
+        ctx.viewport = frame.viewport
+        ctx.scissor = frame.viewport
+        self.lights_ubo.write(pack_lights(frame.scene.lights, frame.view))
+        for key, fn in SCENE_PASSES:
+            if key in frame.scene.extras:
+                fn(self, frame)
+        opaque = [it for it in frame.items if not it.material.transparent]
+        transparent = [it for it in frame.items if it.material.transparent]
+        depth = frame.scene.depth_test
+        for it in opaque:
+            self.draw_item(it, frame, depth_test=depth,
+                           polygon_offset=(1.0, 1.0) if it.material.wireframe is not None else None)
+        # Listing 7.1: transparent objects after the opaque ones, back to front, depth writes off.
+        for it in self.back_to_front(transparent, frame.view):
+            self.draw_item(it, frame, depth_test=depth, depth_write=False, blend=it.material.blend)
+        for it in frame.items:
+            if it.material.wireframe is not None and it.mesh.mode in _TRIANGLE_MODES:
+                self.draw_item(it, frame, program=self.program_for("unlit"), color=it.material.wireframe,
+                               depth_test=depth, wireframe=True)
+
+    @staticmethod
+    def back_to_front(items: list[DrawItem], view: np.ndarray) -> list[DrawItem]:
+        """Sort by the eye-space depth of each object's bounding-box centre, farthest first."""
+        def depth(it: DrawItem) -> float:
+            lo, hi = it.mesh.bounds()
+            c = np.r_[(lo + hi) / 2, 1.0]
+            return float((view @ it.model @ c)[2])
+        return sorted(items, key=depth)
+
+    # --- one draw ----------------------------------------------------------
+    def program_for(self, shading: str, defines: Mapping[str, Any] | None = None) -> Program:
+        d = dict(defines or {})
+        if shading == "unlit":
+            return self.shaders.get("materials/unlit", d)
+        d.setdefault("MAX_LIGHTS", MAX_LIGHTS)
+        if shading == "flat":
+            d["FLAT"] = True
+            name = "materials/gouraud"
+        else:
+            name = f"materials/{shading}"
+        prog = self.shaders.get(name, d)
+        prog.bind_block("Lights", LIGHTS_BINDING)
+        return prog
+
+    def material_program(self, item: DrawItem) -> Program:
+        m = item.material
+        shading = m.shading if item.mesh.mode in _TRIANGLE_MODES else "unlit"
+        defines = {}
+        if m.textures and shading != "unlit":
+            defines["TEXTURE_COUNT"] = len(m.textures)
+        return self.program_for(shading, defines)
+
+    def draw_item(self, item: DrawItem, frame: Frame, program: Program | None = None,
+                  model: np.ndarray | None = None, color=None, uniforms: Mapping[str, Any] | None = None,
+                  mode: int | None = None, instances: int = 1, **state) -> None:
+        """Draw one item with the frame's camera; ``state`` goes to :func:`gl_state`."""
+        m = item.material
+        prog = program or self.material_program(item)
+        model = item.model if model is None else model
+        mv = frame.view @ model
+        prog.set_if_present("model", model)
+        prog.set_if_present("view", frame.view)
+        prog.set_if_present("projection", frame.projection)
+        prog.set_if_present("normal_matrix", T.normal_matrix(mv))
+        c = m.color if color is None else color
+        prog.set_if_present("color", (*c[:3], m.alpha))
+        prog.set_if_present("alpha", m.alpha)
+        prog.set_if_present("use_vertex_color", bool(m.vertex_colors and item.mesh.has("color") and color is None))
+        prog.set_if_present("point_size", float(m.features.get("point_size", 4.0)))
+        prog.set_if_present("srgb_output", frame.scene.output == "srgb")
+        prog.set_if_present("double_sided", m.double_sided)
+        if m.lit:
+            prog.set_if_present("material.ka", m.ka)
+            prog.set_if_present("material.kd", m.kd)
+            prog.set_if_present("material.ks", m.ks)
+            prog.set_if_present("material.shininess", float(m.shininess))
+            self.lights_ubo.bind_to_uniform_block(LIGHTS_BINDING)
+        if m.textures and "textures" in prog:
+            self._bind_textures(prog, m)
+        prog.set_if_present("texcoord_mode", {"planar": 1, "spherical": 2, "cylindrical": 3}.get(
+            m.features.get("texcoords", "mesh"), 0))
+        for k, v in (uniforms or {}).items():
+            prog[k] = v
+        state.setdefault("cull", not m.double_sided and item.mesh.mode in _TRIANGLE_MODES)
+        # A mirroring model matrix turns CCW faces CW (Exercise 3.1): flip what counts as front.
+        state.setdefault("front_face", "cw" if np.linalg.det(model[:3, :3]) < 0 else "ccw")
+        gpu = self.meshes.get(item.mesh)
+        with gl_state(self.ctx, framebuffer=frame.target.fbo, **state):
+            self.ctx.viewport = frame.viewport
+            gpu.render(prog, mode=mode, instances=instances)
+
+    def _bind_textures(self, prog: Program, m) -> None:
+        from .textures import bind_material_textures  # chapter 6
+        bind_material_textures(self, prog, m)
+
+
+def render_scene(scene: Scene, width: int | None = None, height: int | None = None, samples: int | None = None,
+                 time: float = 0.0, overrides: Mapping[str, float] | None = None) -> np.ndarray:
+    """One image of a scene at its own size (or the one given)."""
+    w, h = width or scene.size[0], height or scene.size[1]
+    if w < 1 or h < 1:
+        raise ParameterError(f"image size must be positive, got {w}x{h}")
+    with Renderer(w, h, scene.samples if samples is None else samples) as r:
+        return r.render(scene, time=time, overrides=overrides)

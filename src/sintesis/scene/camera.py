@@ -1,0 +1,129 @@
+"""Cameras (chapter 4): lookAt, perspective and parallel projections, fit to bounds."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .. import transforms as T
+from ..errors import ParameterError
+
+PROJECTIONS = ("perspective", "ortho")
+
+
+@dataclass
+class Camera:
+    """A camera in the book's terms: eye, target (the point looked at), up.
+
+    ``fovy`` is the full vertical angle in degrees (as scene files write it).
+    An orthographic camera uses ``left/right/bottom/top`` when given; else a
+    view of half-height ``ortho_height`` centred on the view axis, with the
+    width following the viewport's aspect (C4.4).
+    """
+
+    projection: str = "perspective"
+    eye: tuple[float, float, float] = (4.0, 3.0, 5.0)
+    target: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    fovy: float = 45.0
+    near: float = 0.1
+    far: float = 100.0
+    left: float | None = None
+    right: float | None = None
+    bottom: float | None = None
+    top: float | None = None
+    ortho_height: float = 1.0
+
+    def __post_init__(self):
+        if self.projection not in PROJECTIONS:
+            raise ParameterError(f"camera projection {self.projection!r}: expected 'perspective' or 'ortho'")
+        for k in ("eye", "target", "up"):
+            a = np.asarray(getattr(self, k), dtype=np.float64).reshape(-1)
+            if a.shape != (3,) or not np.all(np.isfinite(a)):
+                raise ParameterError(f"camera {k}: expected 3 finite numbers, got {getattr(self, k)!r}")
+            setattr(self, k, tuple(float(x) for x in a))
+        self.validate()
+
+    def validate(self) -> None:
+        d = np.subtract(self.target, self.eye)
+        if np.linalg.norm(d) == 0:
+            raise ParameterError("camera: eye and target are the same point")
+        if np.linalg.norm(np.cross(d / np.linalg.norm(d), self.up)) < 1e-6:
+            raise ParameterError("camera: up is parallel to the view direction (or zero)")
+        if self.projection == "perspective":
+            if self.near <= 0:
+                raise ParameterError(f"camera: near must be > 0 for a perspective camera, got {self.near:g}")
+            if not 0 < self.fovy < 180:
+                raise ParameterError(f"camera: fovy must be in (0, 180) degrees, got {self.fovy:g}")
+        if self.near >= self.far:
+            raise ParameterError(f"camera: near must be < far, got near={self.near:g} far={self.far:g}")
+        explicit = [self.left, self.right, self.bottom, self.top]
+        if self.projection == "ortho" and any(v is not None for v in explicit):
+            if any(v is None for v in explicit):
+                raise ParameterError("camera: an ortho camera needs all of left, right, bottom, top (or none)")
+            if self.left == self.right or self.bottom == self.top:
+                raise ParameterError("camera: ortho needs left ≠ right and bottom ≠ top")
+
+    def view_matrix(self) -> np.ndarray:
+        return T.look_at(self.eye, self.target, self.up)
+
+    def projection_matrix(self, aspect: float) -> np.ndarray:
+        if self.projection == "perspective":
+            return T.perspective(np.radians(self.fovy), aspect, self.near, self.far)
+        if self.left is not None:
+            return T.ortho(self.left, self.right, self.bottom, self.top, self.near, self.far)
+        h = self.ortho_height
+        return T.ortho(-h * aspect, h * aspect, -h, h, self.near, self.far)
+
+    @property
+    def distance(self) -> float:
+        return float(np.linalg.norm(np.subtract(self.eye, self.target)))
+
+    def with_(self, **changes) -> "Camera":
+        return replace(self, **changes)
+
+    def fit(self, lo, hi, aspect: float = 1.0, margin: float = 1.05) -> "Camera":
+        """The same view direction, moved and sized so the box [lo, hi] is whole in view.
+
+        Uses the box's bounding sphere: for a perspective camera the eye moves
+        along its view axis to the distance at which the sphere fits both the
+        vertical and horizontal angles; for a parallel camera the half-height
+        becomes the radius (explicit left/right/bottom/top are replaced).
+        """
+        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        centre = (lo + hi) / 2
+        radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-6) * margin
+        direction = np.subtract(self.eye, self.target)
+        direction = direction / np.linalg.norm(direction)
+        if self.projection == "perspective":
+            half_v = np.radians(self.fovy) / 2
+            half_h = np.arctan(np.tan(half_v) * aspect)
+            dist = radius / np.sin(min(half_v, half_h))
+            eye = centre + direction * dist
+            return self.with_(eye=tuple(eye), target=tuple(centre), near=max(dist - radius * 1.5, dist * 1e-3),
+                              far=dist + radius * 1.5)
+        h = radius / min(1.0, aspect)
+        dist = radius * 3
+        return self.with_(eye=tuple(centre + direction * dist), target=tuple(centre), left=None, right=None,
+                          bottom=None, top=None, ortho_height=h, near=dist - radius * 1.5, far=dist + radius * 1.5)
+
+    def as_projection(self, projection: str) -> "Camera":
+        """Switch parallel ⇄ perspective keeping what is at the target the same size (Exercise 4.3).
+
+        The camera matrix (eye, target, up) is untouched: only the projection
+        changes. The parallel view's half-height equals the perspective
+        frustum's half-height at the target's distance.
+        """
+        if projection == self.projection:
+            return self
+        d = self.distance
+        if projection == "ortho":
+            h = d * np.tan(np.radians(self.fovy) / 2) if self.left is None else None
+            if h is None:
+                raise ParameterError("as_projection: camera already has explicit bounds")
+            return self.with_(projection="ortho", ortho_height=float(h), left=None, right=None, bottom=None, top=None)
+        h = self.ortho_height if self.left is None else (self.top - self.bottom) / 2
+        fovy = float(np.degrees(2 * np.arctan(h / d)))
+        return self.with_(projection="perspective", fovy=fovy, near=max(self.near, d * 1e-3), left=None,
+                          right=None, bottom=None, top=None)

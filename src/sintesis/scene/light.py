@@ -1,0 +1,57 @@
+"""Lights (chapter 5): directional, point (positional) and spot.
+
+A light's ``direction`` is the way its rays travel, from the light into the
+scene; L in the Phong equation points from the surface to the light, so for a
+directional light L = −direction. Spot: the cone test uses the angle between
+−L and the spot direction S, cut-off δ and exponent (Errata). Attenuation
+1/(a + b·d + c·d²) applies to point and spot lights.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ParameterError
+
+LIGHT_TYPES = ("directional", "point", "spot")
+
+
+def _vec(v, name: str, n: int = 3) -> tuple[float, ...]:
+    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    if a.size == 1 and n == 3:
+        a = np.repeat(a, 3)
+    if a.size != n or not np.all(np.isfinite(a)):
+        raise ParameterError(f"light {name}: expected {n} finite numbers, got {v!r}")
+    return tuple(float(x) for x in a)
+
+
+@dataclass
+class Light:
+    type: str = "directional"
+    position: tuple[float, float, float] = (0.0, 10.0, 10.0)
+    direction: tuple[float, float, float] = (0.0, -1.0, -1.0)
+    La: tuple[float, float, float] = (0.2, 0.2, 0.2)
+    Ld: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    Ls: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    attenuation: tuple[float, float, float] = (1.0, 0.0, 0.0)
+    cutoff: float = 30.0  # degrees, half-angle of the spot cone
+    exponent: float = 0.0
+    name: str = ""
+
+    def __post_init__(self):
+        if self.type not in LIGHT_TYPES:
+            raise ParameterError(f"light type {self.type!r}: expected one of {', '.join(LIGHT_TYPES)}")
+        self.position = _vec(self.position, "position")
+        self.direction = _vec(self.direction, "direction")
+        if np.linalg.norm(self.direction) == 0:
+            raise ParameterError("light direction must not be the zero vector")
+        self.La, self.Ld, self.Ls = (_vec(v, k) for k, v in (("La", self.La), ("Ld", self.Ld), ("Ls", self.Ls)))
+        self.attenuation = _vec(self.attenuation, "attenuation")
+        if any(c < 0 for c in self.attenuation) or sum(self.attenuation) == 0:
+            raise ParameterError(f"light attenuation (a, b, c) must be ≥ 0 and not all zero, got {self.attenuation}")
+        if not 0.0 <= self.cutoff <= 90.0:
+            raise ParameterError(f"spot cut-off must be in [0, 90] degrees, got {self.cutoff}")
+        if self.exponent < 0:
+            raise ParameterError(f"spot exponent must be ≥ 0, got {self.exponent}")

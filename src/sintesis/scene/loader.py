@@ -1,0 +1,352 @@
+"""Loading scene files: TOML → validated schema → :class:`Scene`.
+
+Every problem is one :class:`SceneError` line naming the file, the key and
+what was expected. File references (meshes, textures) resolve relative to the
+scene file and may not leave its folder unless ``allow_outside`` is given.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from pydantic import ValidationError
+
+from ..errors import SceneError, SintesisError
+from ..geometry.io import load_mesh
+from ..geometry.mesh import Mesh
+from ..geometry.primitives import PRIMITIVES, make_primitive
+from .camera import Camera
+from .light import Light
+from .material import MATERIAL_NAMES, Material, is_material_name
+from .node import Node
+from .scene import Param, Scene, View
+from .schema import CameraSection, MaterialSection, ObjectSection, SceneFile
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+MAX_SCENE_BYTES = 8 * 1024 * 1024
+MAX_OBJECTS = 100_000
+
+
+def _loc(loc: Iterable[Any]) -> str:
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        elif part in ("str", "float", "int", "bool", "list[float]", "MaterialSection", "TextureSection") or \
+                str(part).startswith(("list[", "dict[", "function-")):
+            continue  # pydantic's union-branch labels say nothing to a user
+        else:
+            out += f".{part}" if out else str(part)
+    return out or "(top level)"
+
+
+def format_validation(err: ValidationError, file: Path | str) -> str:
+    e = err.errors()[0]
+    msg = e["msg"].removeprefix("Value error, ")
+    if e["type"] == "extra_forbidden":
+        msg = "unknown key"
+    elif e["type"] == "literal_error":
+        msg = f"expected {e.get('ctx', {}).get('expected', 'one of the listed values')}, got {e.get('input')!r}"
+    extra = f" (and {len(err.errors()) - 1} more problems)" if len(err.errors()) > 1 else ""
+    return f"{file}: {_loc(e['loc'])}: {msg}{extra}"
+
+
+def parse_value(text: str) -> Any:
+    """A ``--set`` value: a TOML value (number, array, boolean, quoted string) or a bare string."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text
+
+
+def _flatten_params(raw: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    out = {}
+    for k, v in raw.items():
+        name = f"{prefix}{k}"
+        if isinstance(v, dict) and "value" not in v:
+            out.update(_flatten_params(v, name + "."))
+        else:
+            out[name] = v
+    return out
+
+
+def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
+    """Apply ``NAME=VALUE`` overrides: a parameter name, or a dotted key path into the file."""
+    params = _flatten_params(raw.get("params", {}))
+    for item in sets:
+        if "=" not in item:
+            raise SceneError(f"--set {item!r}: expected NAME=VALUE")
+        key, text = item.split("=", 1)
+        key, val = key.strip(), parse_value(text.strip())
+        if key in params:
+            node = raw["params"]
+            parts = key.split(".")
+            for p in parts[:-1]:
+                node = node[p]
+            if isinstance(node[parts[-1]], dict):
+                node[parts[-1]]["value"] = val
+            else:
+                node[parts[-1]] = val
+            continue
+        if "." not in key:
+            known = ", ".join(sorted(params)) or "none"
+            raise SceneError(f"{file}: --set {key}: the scene has no parameter {key!r} (parameters: {known})")
+        parts = key.split(".")
+        node: Any = raw
+        for i, p in enumerate(parts[:-1]):
+            nxt = parts[i + 1]
+            if isinstance(node, list):
+                try:
+                    node = node[int(p)]
+                except (ValueError, IndexError):
+                    raise SceneError(f"{file}: --set {key}: no element {p!r}") from None
+                continue
+            if p not in node:
+                node[p] = [] if nxt.isdigit() else {}
+            node = node[p]
+        last = parts[-1]
+        if isinstance(node, list):
+            try:
+                node[int(last)] = val
+            except (ValueError, IndexError):
+                raise SceneError(f"{file}: --set {key}: no element {last!r}") from None
+        elif isinstance(node, dict):
+            node[last] = val
+        else:
+            raise SceneError(f"{file}: --set {key}: {'.'.join(parts[:-1])} is not a table")
+    return raw
+
+
+def read_toml(path: Path) -> dict:
+    if not path.is_file():
+        raise SceneError(f"{path}: no such scene file")
+    if path.stat().st_size > MAX_SCENE_BYTES:
+        raise SceneError(f"{path}: scene file larger than {MAX_SCENE_BYTES // (1024 * 1024)} MiB")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise SceneError(f"{path}: not a UTF-8 text file") from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SceneError(f"{path}: not valid TOML: {exc}") from None
+
+
+def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: bool = False) -> Scene:
+    """Read, validate and build a scene file; ``overrides`` are ``NAME=VALUE`` strings."""
+    path = Path(path)
+    raw = read_toml(path)
+    raw = apply_overrides(raw, overrides, path)
+    return build_scene(raw, path, allow_outside)
+
+
+def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = False) -> Scene:
+    path = Path(path)
+    try:
+        doc = SceneFile.model_validate(raw)
+    except ValidationError as exc:
+        raise SceneError(format_validation(exc, path)) from None
+    builder = _Builder(doc, path, allow_outside)
+    try:
+        return builder.scene()
+    except SceneError:
+        raise
+    except SintesisError as exc:
+        raise SceneError(f"{path}: {builder.where}{exc}") from None
+
+
+def camera_from(section: CameraSection) -> Camera:
+    return Camera(projection=section.projection, eye=tuple(section.eye), target=tuple(section.target),
+                  up=tuple(section.up), fovy=section.fovy, near=section.near, far=section.far,
+                  left=section.left, right=section.right, bottom=section.bottom, top=section.top,
+                  ortho_height=section.height)
+
+
+class _Builder:
+    def __init__(self, doc: SceneFile, path: Path, allow_outside: bool):
+        self.doc, self.path, self.allow_outside = doc, path, allow_outside
+        self.base = path.parent.resolve() if path.name != "<scene>" else Path.cwd()
+        self.meshes: dict[Any, Mesh] = {}
+        self.where = ""
+        self.count = 0
+
+    def resolve(self, ref: str) -> Path:
+        p = (self.base / ref).resolve()
+        if not self.allow_outside and not p.is_relative_to(self.base):
+            raise SceneError(f"{self.path}: {self.where}{ref!r} is outside the scene's folder "
+                             f"(use --allow-outside to permit it)")
+        return p
+
+    def scene(self) -> Scene:
+        d = self.doc
+        params = {}
+        for name, v in _flatten_params(d.params).items():
+            self.where = f"params.{name}: "
+            if isinstance(v, bool) or not isinstance(v, (int, float, dict)):
+                raise SceneError(f"{self.path}: params.{name}: expected a number or a table with 'value'")
+            if isinstance(v, dict):
+                extra = set(v) - {"value", "min", "max", "step", "keys", "label"}
+                if extra:
+                    raise SceneError(f"{self.path}: params.{name}: unknown key {sorted(extra)[0]!r}")
+                keys = v.get("keys")
+                if keys is not None and (not isinstance(keys, list) or len(keys) != 2 or
+                                         not all(isinstance(k, str) and k for k in keys)):
+                    raise SceneError(f"{self.path}: params.{name}.keys: expected two key names [decrease, increase]")
+                try:
+                    params[name] = Param(float(v["value"]), v.get("min"), v.get("max"), float(v.get("step", 1.0)),
+                                         tuple(keys) if keys else None, str(v.get("label", "")))
+                except (KeyError, TypeError, ValueError):
+                    raise SceneError(f"{self.path}: params.{name}: expected numbers for value/min/max/step") from None
+            else:
+                params[name] = Param(float(v))
+        self.where = "camera: "
+        camera = camera_from(d.camera)
+        views = []
+        for i, v in enumerate(d.views):
+            self.where = f"views[{i}].camera: "
+            views.append(View(camera_from(v.camera), tuple(v.viewport), v.name, v.camera.fit))
+        lights = []
+        for i, l in enumerate(d.lights):
+            self.where = f"lights[{i}]: "
+            lights.append(Light(type=l.type, position=tuple(l.position), direction=tuple(l.direction),
+                                La=tuple(l.La), Ld=tuple(l.Ld), Ls=tuple(l.Ls), attenuation=tuple(l.attenuation),
+                                cutoff=l.cutoff, exponent=l.exponent, name=l.name))
+        nodes = [self.node(o, f"objects[{i}]") for i, o in enumerate(d.objects)]
+        scene = Scene(nodes=nodes, camera=camera, lights=lights, background=tuple(d.render.background[:3]),
+                      size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
+                      samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
+                      output=d.render.output, source=self.path, menu=list(d.menu))
+        # Check every expression once now, so a bad name fails at load, not mid-render.
+        self.where = ""
+        try:
+            scene.collect(0.0)
+        except SceneError as exc:
+            raise SceneError(f"{self.path}: {exc}") from None
+        return scene
+
+    def material(self, o: ObjectSection) -> Material:
+        ref = o.material
+        section: MaterialSection | None = None
+        if isinstance(ref, str):
+            if ref in self.doc.materials:
+                section = self.doc.materials[ref]
+                base = Material.named(section.base) if section.base else Material(color=tuple(o.color), shading="phong")
+            elif is_material_name(ref):
+                base = Material.named(ref)
+            else:
+                own = ", ".join(self.doc.materials)
+                raise SceneError(f"{self.path}: {self.where}material: unknown material {ref!r}; expected one of "
+                                 f"{', '.join(MATERIAL_NAMES)}{', ' + own if own else ''}")
+        elif isinstance(ref, MaterialSection):
+            section = ref
+            base = Material.named(ref.base) if ref.base else Material(color=tuple(o.color), shading="phong")
+        else:
+            base = Material(color=tuple(o.color), shading="unlit")
+        changes: dict[str, Any] = {}
+        if section is not None:
+            for k in ("color", "ka", "kd", "ks", "shininess", "alpha", "shading"):
+                v = getattr(section, k)
+                if v is not None:
+                    changes[k] = tuple(v) if isinstance(v, list) else v
+            if section.color is not None and section.kd is None:
+                changes["kd"] = tuple(section.color)
+            if section.color is not None and section.ka is None:
+                changes["ka"] = tuple(0.2 * c for c in section.color)
+        if o.shading is not None:
+            changes["shading"] = o.shading
+        if o.alpha is not None:
+            changes["alpha"] = o.alpha
+        changes.update(blend=o.blend, double_sided=o.double_sided, vertex_colors=o.vertex_colors)
+        if o.wireframe is not False:
+            changes["wireframe"] = (0.0, 0.0, 0.0) if o.wireframe is True else tuple(o.wireframe)
+        if o.texture is not None:
+            texs = o.texture if isinstance(o.texture, list) else [o.texture]
+            bound = []
+            for k, t in enumerate(texs):
+                spec = {"file": t} if isinstance(t, str) else t.model_dump()
+                spec["path"] = self.resolve(spec["file"])
+                if not spec["path"].is_file():
+                    raise SceneError(f"{self.path}: {self.where}texture: no such image file {spec['file']!r}")
+                spec["unit"] = k if spec.get("unit") is None else spec["unit"]
+                bound.append(spec)
+            changes["textures"] = bound
+        if o.texcoords is not None:
+            changes["features"] = dict(base.features, texcoords=o.texcoords)
+        return base.with_(**changes)
+
+    def mesh(self, spec: Any) -> Mesh | None:
+        if spec is None:
+            return None
+        key = repr(spec)
+        if key in self.meshes:
+            return self.meshes[key]
+        if isinstance(spec, str):
+            if spec in PRIMITIVES or "." not in spec and "/" not in spec:
+                m = make_primitive(spec)
+            else:
+                m = load_mesh(self.resolve(spec))
+        elif isinstance(spec, dict):
+            spec = dict(spec)
+            if "primitive" in spec:
+                m = make_primitive(spec.pop("primitive"), **spec)
+            elif "file" in spec:
+                m = load_mesh(self.resolve(spec["file"]))
+            elif "patch" in spec:
+                from ..curves import surfaces  # chapter 11
+                m = surfaces.from_spec(spec)
+            elif "positions" in spec:
+                m = inline_mesh(spec)
+            else:
+                raise SceneError(f"{self.path}: {self.where}mesh: a table needs 'primitive', 'file', 'patch' or 'positions'")
+        else:
+            raise SceneError(f"{self.path}: {self.where}mesh: expected a primitive name, a file or a table")
+        self.meshes[key] = m
+        return m
+
+    def node(self, o: ObjectSection, where: str) -> Node:
+        self.count += 1
+        if self.count > MAX_OBJECTS:
+            raise SceneError(f"{self.path}: more than {MAX_OBJECTS} objects")
+        self.where = f"{where}: "
+        mesh = self.mesh(o.mesh)
+        material = self.material(o)
+        if mesh is not None and mesh.mode in ("triangles", "triangle_strip", "triangle_fan"):
+            if o.normals == "flat" or (material.shading == "flat"):
+                mesh = self._cached(("flat", id(mesh)), lambda: mesh.with_flat_normals())
+            elif o.normals == "smooth" or (o.normals == "auto" and not mesh.has("normal")):
+                mesh = self._cached(("smooth", id(mesh)), lambda: mesh.with_smooth_normals())
+        ops = [(k, v) for op in o.transform for k, v in op.items()]
+        children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)]
+        self.where = f"{where}: "
+        return Node(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
+                    visible=o.visible, pickable=o.pickable)
+
+    def _cached(self, key, make):
+        if key not in self.meshes:
+            self.meshes[key] = make()
+        return self.meshes[key]
+
+
+def inline_mesh(spec: Mapping[str, Any]) -> Mesh:
+    """A mesh written in the scene file: positions, optional colors/normals/texcoords/indices, a mode."""
+    known = {"positions", "colors", "normals", "texcoords", "indices", "mode"}
+    extra = set(spec) - known
+    if extra:
+        raise SceneError(f"mesh: unknown key {sorted(extra)[0]!r} (expected {', '.join(sorted(known))})")
+    attrs = {"position": spec["positions"]}
+    for k, name in (("colors", "color"), ("normals", "normal"), ("texcoords", "texcoord")):
+        if k in spec:
+            attrs[name] = spec[k]
+    try:
+        import numpy as np
+        attrs = {k: np.asarray(v, dtype=np.float32) for k, v in attrs.items()}
+        idx = np.asarray(spec["indices"], dtype=np.int64) if "indices" in spec else None
+    except (ValueError, TypeError):
+        raise SceneError("mesh: positions/colors/normals/texcoords must be lists of equal-length number lists") from None
+    return Mesh(attrs, idx, spec.get("mode", "triangles"))

@@ -1,0 +1,115 @@
+"""Materials (chapter 5): the Phong coefficients, alpha, and how the surface is shaded.
+
+``shading`` picks the program: ``"unlit"`` (flat colour, chapters 1–4),
+``"flat"`` (face normals), ``"gouraud"`` (Listing 5.2, lighting per vertex) or
+``"phong"`` (Listing 5.3, per fragment).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from ..errors import ParameterError
+
+SHADINGS = ("unlit", "flat", "gouraud", "phong")
+
+# Table 5.1 as the book prints it. Its shininess column is a fraction of 128
+# (the classic OpenGL material table, see Errata): the exponent is α·128.
+_TABLE_5_1 = {
+    #             ka                  kd                  ks                  α
+    "emerald":   ((0.022, 0.17, 0.02), (0.08, 0.61, 0.08), (0.63, 0.73, 0.63), 0.6),
+    "jade":      ((0.14, 0.22, 0.16), (0.54, 0.89, 0.63), (0.32, 0.32, 0.32), 0.10),
+    "obsidian":  ((0.05, 0.05, 0.07), (0.18, 0.17, 0.23), (0.33, 0.33, 0.35), 0.30),
+    "pearl":     ((0.25, 0.21, 0.21), (1.0, 0.83, 0.83), (0.30, 0.30, 0.30), 0.09),
+    "ruby":      ((0.18, 0.01, 0.01), (0.61, 0.04, 0.04), (0.73, 0.63, 0.63), 0.60),
+    "turquoise": ((0.10, 0.19, 0.17), (0.39, 0.74, 0.69), (0.29, 0.31, 0.31), 0.10),
+    "bronze":    ((0.21, 0.13, 0.05), (0.71, 0.43, 0.18), (0.39, 0.27, 0.17), 0.20),
+    "copper":    ((0.19, 0.07, 0.02), (0.71, 0.27, 0.08), (0.26, 0.14, 0.09), 0.10),
+    "gold":      ((0.25, 0.20, 0.07), (0.75, 0.61, 0.23), (0.63, 0.56, 0.37), 0.40),
+    "silver":    ((0.20, 0.20, 0.20), (0.51, 0.51, 0.51), (0.51, 0.51, 0.51), 0.40),
+    "plastic":   ((0.0, 0.0, 0.0), (0.55, 0.55, 0.55), (0.70, 0.70, 0.70), 0.25),
+    "rubber":    ((0.05, 0.05, 0.05), (0.50, 0.50, 0.50), (0.70, 0.70, 0.70), 0.08),
+}
+# The book's Spanish names are accepted too.
+_ALIASES = {"esmeralda": "emerald", "obsidiana": "obsidian", "perla": "pearl", "rubi": "ruby", "rubí": "ruby",
+            "turquesa": "turquoise", "bronce": "bronze", "cobre": "copper", "oro": "gold", "plata": "silver",
+            "plastico": "plastic", "plástico": "plastic", "goma": "rubber"}
+
+
+def _rgb(v, name: str) -> tuple[float, float, float]:
+    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    if a.size == 1:
+        a = np.repeat(a, 3)
+    if a.size not in (3, 4) or not np.all(np.isfinite(a)):
+        raise ParameterError(f"{name}: expected an RGB colour of 3 numbers, got {v!r}")
+    return tuple(float(x) for x in a[:3])
+
+
+@dataclass
+class Material:
+    """Surface description. ``color`` is the unlit colour (and the default kd).
+
+    Phong terms follow eq 5.1–5.7: ambient ka·La, diffuse kd·Ld·(N·L),
+    specular ks·Ls·(R·V)^shininess.
+    """
+
+    color: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    shading: str = "unlit"
+    ka: tuple[float, float, float] | None = None
+    kd: tuple[float, float, float] | None = None
+    ks: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    shininess: float = 32.0
+    alpha: float = 1.0
+    blend: str = "alpha"
+    double_sided: bool = False
+    vertex_colors: bool = True
+    wireframe: tuple[float, float, float] | None = None  # overlay colour (figure 2.2)
+    textures: list[Any] = field(default_factory=list)  # texture bindings (chapter 6)
+    features: dict[str, Any] = field(default_factory=dict)  # technique options (chapters 7, 8, 12)
+    name: str = ""
+
+    def __post_init__(self):
+        if self.shading not in SHADINGS:
+            raise ParameterError(f"shading {self.shading!r}: expected one of {', '.join(SHADINGS)}")
+        self.color = _rgb(self.color, "color")
+        self.ka = _rgb(self.ka, "ka") if self.ka is not None else tuple(0.2 * c for c in self.color)
+        self.kd = _rgb(self.kd, "kd") if self.kd is not None else self.color
+        self.ks = _rgb(self.ks, "ks")
+        if not 0.0 <= self.alpha <= 1.0:
+            raise ParameterError(f"alpha must be in [0, 1], got {self.alpha}")
+        if not 0.0 <= self.shininess <= 1e4:
+            raise ParameterError(f"shininess must be in [0, 10000], got {self.shininess}")
+        if self.wireframe is not None:
+            self.wireframe = _rgb(self.wireframe, "wireframe")
+
+    @property
+    def transparent(self) -> bool:
+        return self.alpha < 1.0
+
+    @property
+    def lit(self) -> bool:
+        return self.shading != "unlit"
+
+    def with_(self, **changes) -> "Material":
+        return replace(self, **changes)
+
+    @classmethod
+    def named(cls, name: str, **overrides) -> "Material":
+        """One of the 12 materials of Table 5.1, shininess = α·128 (Errata)."""
+        key = _ALIASES.get(name.lower(), name.lower())
+        if key not in _TABLE_5_1:
+            raise ParameterError(f"unknown material {name!r}: expected one of {', '.join(MATERIAL_NAMES)}")
+        ka, kd, ks, frac = _TABLE_5_1[key]
+        values = dict(color=kd, ka=ka, kd=kd, ks=ks, shininess=frac * 128.0, shading="phong", name=key)
+        values.update(overrides)
+        return cls(**values)
+
+
+MATERIAL_NAMES = tuple(_TABLE_5_1)
+
+
+def is_material_name(name: str) -> bool:
+    return _ALIASES.get(name.lower(), name.lower()) in _TABLE_5_1

@@ -1,0 +1,93 @@
+"""Scene-graph nodes: a mesh, a material and a transform relative to the parent.
+
+A node's transform is either a fixed 4×4 matrix or a list of operations
+``[("translate", [x, y, z]), ("rotate", [deg, ax, ay, az]), ...]`` whose
+arguments may be expression strings (``"crane.turn"``, ``"time * 30"``),
+evaluated each frame. The list multiplies left to right, as the book writes
+``M = T·R·S``: the last operation is applied to the vertices first.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from .. import transforms as T
+from ..errors import SceneError
+from ..geometry.mesh import Mesh
+from .expressions import value
+from .material import Material
+
+OPS = ("translate", "rotate", "rotate_x", "rotate_y", "rotate_z", "scale", "matrix")
+
+
+def _args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
+    seq = list(args) if isinstance(args, (list, tuple, np.ndarray)) else [args]
+    return [value(a, env) for a in seq]
+
+
+def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
+    """One transform operation's matrix. Angles in degrees, as in scene files."""
+    a = _args(op, args, env)
+    if op == "translate" and len(a) == 3:
+        return T.translate(a)
+    if op == "scale" and len(a) in (1, 3):
+        return T.scale(a)
+    if op == "rotate" and len(a) == 4:
+        if a[1:] == [0.0, 0.0, 0.0]:
+            raise SceneError("rotate: the axis must not be (0, 0, 0)")
+        return T.rotate(np.radians(a[0]), a[1:])
+    if op in ("rotate_x", "rotate_y", "rotate_z") and len(a) == 1:
+        return getattr(T, op)(np.radians(a[0]))
+    if op == "matrix" and len(a) == 16:
+        return np.asarray(a, dtype=np.float32).reshape(4, 4)
+    expected = {"translate": "[x, y, z]", "scale": "a number or [sx, sy, sz]", "rotate": "[degrees, x, y, z]",
+                "rotate_x": "degrees", "rotate_y": "degrees", "rotate_z": "degrees",
+                "matrix": "16 numbers, row by row"}
+    if op not in expected:
+        raise SceneError(f"unknown transform {op!r}: expected one of {', '.join(OPS)}")
+    raise SceneError(f"{op}: expected {expected[op]}, got {args!r}")
+
+
+def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.ndarray:
+    m = np.eye(4, dtype=np.float64)
+    for op, args in ops:
+        m = m @ op_matrix(op, args, env)
+    return m.astype(np.float32)
+
+
+@dataclass
+class Node:
+    """A scene-graph node. ``mesh`` may be None for a pure transform (a group)."""
+
+    name: str = ""
+    mesh: Mesh | None = None
+    material: Material = field(default_factory=Material)
+    transform: Any = None  # None, a (4, 4) array, or a list of (op, args)
+    children: list["Node"] = field(default_factory=list)
+    visible: Any = True  # a bool or an expression
+    pickable: bool = True
+    features: dict[str, Any] = field(default_factory=dict)  # per-object technique options
+
+    def local_matrix(self, env: Mapping[str, float] | None = None) -> np.ndarray:
+        t = self.transform
+        if t is None:
+            return np.eye(4, dtype=np.float32)
+        if isinstance(t, np.ndarray):
+            return t.astype(np.float32)
+        return ops_matrix(t, env or {})
+
+    def is_visible(self, env: Mapping[str, float]) -> bool:
+        return bool(value(self.visible, env)) if isinstance(self.visible, str) else bool(self.visible)
+
+    def add(self, *children: "Node") -> "Node":
+        self.children.extend(children)
+        return self
+
+    def walk(self, prefix: str = ""):
+        path = f"{prefix}/{self.name}" if prefix else self.name
+        yield path, self
+        for c in self.children:
+            yield from c.walk(path)

@@ -1,0 +1,159 @@
+"""A scene: nodes, camera, lights, parameters; plain data, no GL.
+
+:meth:`Scene.collect` flattens the hierarchy at a time and parameter values
+into draw items (mesh, world matrix, material), which is all a renderer
+needs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterator, Mapping
+
+import numpy as np
+
+from ..errors import SceneError
+from ..geometry.mesh import Mesh
+from ..transforms import transform_points
+from .camera import Camera
+from .light import Light
+from .material import Material
+from .node import Node
+
+
+@dataclass
+class Param:
+    """A named scene parameter: a value, its range, and the keys that change it in the viewer."""
+
+    value: float
+    min: float | None = None
+    max: float | None = None
+    step: float = 1.0
+    keys: tuple[str, str] | None = None  # (decrease, increase)
+    label: str = ""
+
+    def clamp(self, v: float) -> float:
+        if self.min is not None:
+            v = max(self.min, v)
+        if self.max is not None:
+            v = min(self.max, v)
+        return v
+
+
+@dataclass
+class View:
+    """One viewport of a multi-view image (Exercise 4.2): a camera and a rectangle in [0, 1]²."""
+
+    camera: Camera
+    rect: tuple[float, float, float, float] = (0.0, 0.0, 1.0, 1.0)  # x, y (from the bottom), w, h
+    name: str = ""
+    fit: bool = False
+
+
+@dataclass
+class DrawItem:
+    name: str
+    mesh: Mesh
+    model: np.ndarray
+    material: Material
+    node: Node
+    id: int  # 1-based, stable within a scene: the picking ID
+
+
+@dataclass
+class Scene:
+    nodes: list[Node] = field(default_factory=list)
+    camera: Camera = field(default_factory=Camera)
+    lights: list[Light] = field(default_factory=list)
+    background: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    size: tuple[int, int] = (800, 600)
+    params: dict[str, Param] = field(default_factory=dict)
+    views: list[View] = field(default_factory=list)
+    depth_test: bool = True
+    samples: int = 0
+    fit: bool = False  # place the camera so every object is in view
+    post: list[Any] = field(default_factory=list)  # post-processing passes (chapter 9)
+    output: str = "linear"  # or "srgb"
+    extras: dict[str, Any] = field(default_factory=dict)  # technique sections: mirrors, shadows, …
+    source: Path | None = None
+    menu: list[Any] = field(default_factory=list)  # viewer pop-up menu entries of the scene
+
+    # --- parameters --------------------------------------------------------
+    def env(self, time: float = 0.0, overrides: Mapping[str, float] | None = None) -> dict[str, float]:
+        env = {k: p.value for k, p in self.params.items()}
+        for k, v in (overrides or {}).items():
+            if k not in self.params:
+                raise SceneError(f"unknown parameter {k!r} (parameters: {', '.join(sorted(self.params)) or 'none'})")
+            env[k] = float(v)
+        env["time"] = float(time)
+        return env
+
+    def set_param(self, name: str, v: float) -> float:
+        if name not in self.params:
+            raise SceneError(f"unknown parameter {name!r} (parameters: {', '.join(sorted(self.params)) or 'none'})")
+        p = self.params[name]
+        p.value = p.clamp(float(v))
+        return p.value
+
+    # --- flattening --------------------------------------------------------
+    def add(self, *nodes: Node) -> "Scene":
+        self.nodes.extend(nodes)
+        return self
+
+    def walk(self) -> Iterator[tuple[str, Node]]:
+        for n in self.nodes:
+            yield from n.walk()
+
+    def find(self, name: str) -> Node:
+        for path, node in self.walk():
+            if node.name == name or path == name:
+                return node
+        raise SceneError(f"no object named {name!r} in the scene")
+
+    def collect(self, time: float = 0.0, overrides: Mapping[str, float] | None = None,
+                env: Mapping[str, float] | None = None) -> list[DrawItem]:
+        env = dict(env) if env is not None else self.env(time, overrides)
+        items: list[DrawItem] = []
+        counter = [0]
+
+        def visit(node: Node, parent: np.ndarray, prefix: str) -> None:
+            path = f"{prefix}/{node.name}" if prefix else (node.name or f"object{counter[0] + 1}")
+            world = parent @ node.local_matrix(env)
+            counter[0] += 1
+            ident = counter[0]
+            if not node.is_visible(env):
+                return
+            if node.mesh is not None:
+                items.append(DrawItem(path, node.mesh, world.astype(np.float32), node.material, node, ident))
+            for c in node.children:
+                visit(c, world, path)
+
+        for n in self.nodes:
+            visit(n, np.eye(4), "")
+        return items
+
+    def bounds(self, time: float = 0.0, items: list[DrawItem] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        items = items if items is not None else self.collect(time)
+        if not items:
+            return np.full(3, -1.0), np.full(3, 1.0)
+        pts = []
+        for it in items:
+            lo, hi = it.mesh.bounds()
+            corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+            pts.append(transform_points(it.model, corners))
+        p = np.concatenate(pts)
+        return p.min(axis=0), p.max(axis=0)
+
+    # --- notebooks ---------------------------------------------------------
+    def render(self, width: int | None = None, height: int | None = None, time: float = 0.0, **kw) -> np.ndarray:
+        from ..render.renderer import Renderer
+        w, h = width or self.size[0], height or self.size[1]
+        with Renderer(w, h, samples=self.samples) as r:
+            return r.render(self, time=time, **kw)
+
+    def _repr_png_(self) -> bytes:
+        from ..images import png_bytes
+        w, h = self.size
+        k = min(1.0, 640 / max(w, h))
+        return png_bytes(self.render(max(1, int(w * k)), max(1, int(h * k))))

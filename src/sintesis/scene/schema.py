@@ -1,0 +1,178 @@
+"""The scene-file schema (TOML), validated with pydantic.
+
+Unknown keys are errors (a misspelt key is never silently ignored). Numbers
+that may change at render time accept an expression string instead
+(``rotate = ["crane.turn", 0, 1, 0]``). Angles are degrees.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal, Optional, Union
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+Number = Union[float, str]  # a number or an expression
+Vec3 = list[float]
+Color = list[float]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+
+def _fixed(n: int | tuple[int, ...], name: str):
+    sizes = (n,) if isinstance(n, int) else n
+
+    def check(v):
+        if v is not None and len(v) not in sizes:
+            raise ValueError(f"{name} needs {' or '.join(map(str, sizes))} numbers, got {len(v)}")
+        return v
+    return check
+
+
+class RenderSection(_Strict):
+    size: list[int] = [800, 600]
+    background: Color = [1.0, 1.0, 1.0]
+    depth_test: bool = True
+    samples: int = Field(0, ge=0, le=32)
+    post: list[Union[str, dict[str, Any]]] = []
+    output: Literal["linear", "srgb"] = "linear"
+
+    @field_validator("size")
+    @classmethod
+    def _size(cls, v):
+        if len(v) != 2 or not all(1 <= x <= 16384 for x in v):
+            raise ValueError("size must be [width, height], each 1..16384")
+        return v
+
+    _bg = field_validator("background")(_fixed((3, 4), "background"))
+
+
+class CameraSection(_Strict):
+    projection: Literal["perspective", "ortho"] = "perspective"
+    eye: Vec3 = [4.0, 3.0, 5.0]
+    target: Vec3 = [0.0, 0.0, 0.0]
+    up: Vec3 = [0.0, 1.0, 0.0]
+    fovy: float = 45.0
+    near: float = 0.1
+    far: float = 100.0
+    left: Optional[float] = None
+    right: Optional[float] = None
+    bottom: Optional[float] = None
+    top: Optional[float] = None
+    height: float = Field(1.0, gt=0, description="half-height of an ortho view without explicit bounds")
+    fit: bool = False
+
+    _v = field_validator("eye", "target", "up")(_fixed(3, "a point or vector"))
+
+
+class ViewSection(_Strict):
+    name: str = ""
+    viewport: list[float] = [0.0, 0.0, 1.0, 1.0]
+    camera: CameraSection = CameraSection()
+    _vp = field_validator("viewport")(_fixed(4, "viewport [x, y, width, height] in fractions of the image"))
+
+
+class LightSection(_Strict):
+    name: str = ""
+    type: Literal["directional", "point", "spot"] = "directional"
+    position: Vec3 = [0.0, 10.0, 10.0]
+    direction: Vec3 = [0.0, -1.0, -1.0]
+    La: Color = [0.2, 0.2, 0.2]
+    Ld: Color = [1.0, 1.0, 1.0]
+    Ls: Color = [1.0, 1.0, 1.0]
+    attenuation: list[float] = [1.0, 0.0, 0.0]
+    cutoff: float = 30.0
+    exponent: float = 0.0
+
+    _v = field_validator("position", "direction", "La", "Ld", "Ls", "attenuation")(_fixed(3, "this key"))
+
+    @field_validator("attenuation")
+    @classmethod
+    def _att(cls, v):
+        if any(x < 0 for x in v):
+            raise ValueError("attenuation (a, b, c) must not be negative")
+        return v
+
+    @field_validator("cutoff")
+    @classmethod
+    def _cut(cls, v):
+        if not 0 <= v <= 90:
+            raise ValueError("cutoff must be in [0, 90] degrees")
+        return v
+
+
+class MaterialSection(_Strict):
+    base: Optional[str] = None  # start from a Table 5.1 material
+    color: Optional[Color] = None
+    ka: Optional[Color] = None
+    kd: Optional[Color] = None
+    ks: Optional[Color] = None
+    shininess: Optional[float] = Field(None, ge=0, le=10000)
+    alpha: Optional[float] = Field(None, ge=0, le=1)
+    shading: Optional[Literal["unlit", "flat", "gouraud", "phong"]] = None
+
+    _c = field_validator("color", "ka", "kd", "ks")(_fixed(3, "a colour"))
+
+
+class TextureSection(_Strict):
+    file: str
+    unit: Optional[int] = Field(None, ge=0, le=31)
+    wrap: Union[Literal["repeat", "clamp", "mirror"], list[Literal["repeat", "clamp", "mirror"]]] = "repeat"
+    filter: Literal["nearest", "linear", "mipmap"] = "mipmap"
+    width: Optional[int] = Field(None, ge=1)
+    height: Optional[int] = Field(None, ge=1)
+    scale: list[float] = [1.0, 1.0]
+    mode: Literal["modulate", "replace", "decal"] = "modulate"
+
+
+class ObjectSection(_Strict):
+    name: str = ""
+    mesh: Union[str, dict[str, Any], None] = None
+    color: Color = [1.0, 1.0, 1.0]
+    material: Union[str, MaterialSection, None] = None
+    shading: Optional[Literal["unlit", "flat", "gouraud", "phong"]] = None
+    alpha: Optional[float] = Field(None, ge=0, le=1)
+    blend: Literal["alpha", "additive"] = "alpha"
+    double_sided: bool = False
+    vertex_colors: bool = True
+    normals: Literal["auto", "smooth", "flat", "file"] = "auto"
+    wireframe: Union[bool, Color] = False
+    texture: Union[str, TextureSection, list[Union[str, TextureSection]], None] = None
+    texcoords: Optional[Literal["mesh", "planar", "spherical", "cylindrical"]] = None
+    transform: list[dict[str, Any]] = []
+    children: list["ObjectSection"] = []
+    visible: Union[bool, str] = True
+    pickable: bool = True
+
+    _c = field_validator("color")(_fixed(3, "color"))
+
+    @field_validator("wireframe")
+    @classmethod
+    def _wire(cls, v):
+        if isinstance(v, list) and len(v) != 3:
+            raise ValueError("wireframe is true/false or an RGB colour")
+        return v
+
+    @field_validator("transform")
+    @classmethod
+    def _ops(cls, v):
+        from .node import OPS
+        for i, op in enumerate(v):
+            if len(op) != 1:
+                raise ValueError(f"transform[{i}] must be a table with exactly one of {', '.join(OPS)}")
+            (k,) = op
+            if k not in OPS:
+                raise ValueError(f"transform[{i}]: unknown operation {k!r} (expected one of {', '.join(OPS)})")
+        return v
+
+
+class SceneFile(_Strict):
+    render: RenderSection = RenderSection()
+    camera: CameraSection = CameraSection()
+    params: dict[str, Any] = {}
+    views: list[ViewSection] = []
+    lights: list[LightSection] = []
+    materials: dict[str, MaterialSection] = {}
+    objects: list[ObjectSection] = []
+    menu: list[dict[str, Any]] = []

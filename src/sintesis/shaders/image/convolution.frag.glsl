@@ -1,0 +1,33 @@
+// Convolution with an m x n filter (eq 9.1, Listing 9.3, Exercise 9.2).
+//
+// The application computes, once, the offset of every tap in texture units
+// (dx / width, dy / height: one texel is 1/width, not 1/(width - 1), because
+// we sample texel centres) and its weight, already divided by any
+// normalisation, and drops the taps whose weight is zero. KERNEL_SIZE (the
+// number of taps left) is set by the application with a #define, so one file
+// serves every filter size. A separable filter is run as two passes of this
+// shader, a row of taps and then a column.
+//
+// Outside the image the texture's wrap mode decides what is read, as in
+// section 6.2.2: clamp to the edge, repeat, or mirrored repeat. The filter
+// acts on the colour; the opacity of the centre pixel is kept.
+
+#include "common.glsl"
+
+#ifndef KERNEL_SIZE
+#define KERNEL_SIZE 9
+#endif
+
+uniform vec2 offsets[KERNEL_SIZE];
+uniform float weights[KERNEL_SIZE];
+
+void main()
+{
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < KERNEL_SIZE; i++)
+    {
+        vec4 texel = texture(image, v_texcoord + offsets[i]);
+        sum += texel.rgb * weights[i];
+    }
+    frag_color = vec4(sum, texture(image, v_texcoord).a);
+}

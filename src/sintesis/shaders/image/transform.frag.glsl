@@ -1,0 +1,8 @@
+// The textured rectangle of section 9.4: the colour is the texture's.
+
+#include "common.glsl"
+
+void main()
+{
+    frag_color = texture(image, v_texcoord);
+}

@@ -1,0 +1,32 @@
+// Gouraud shading (Listing 5.2): lighting evaluated per vertex, the colour interpolated.
+// With FLAT defined (flat shading) the provoking vertex's colour fills the face.
+#include "common/phong.glsl"
+#include "common/texturing.glsl"
+
+in vec3 in_position;
+in vec3 in_normal;
+in vec4 in_color;
+in vec2 in_texcoord;
+
+uniform mat4 model;
+uniform mat4 view;
+uniform mat4 projection;
+uniform mat3 normal_matrix;  // of view·model (Listing 3.1)
+uniform bool use_vertex_color;
+
+#ifdef FLAT
+flat out vec3 v_color;
+#else
+out vec3 v_color;
+#endif
+out vec2 v_texcoord;
+
+void main() {
+    vec4 P = view * model * vec4(in_position, 1.0);
+    vec3 N = normalize(normal_matrix * in_normal);
+    vec3 V = normalize(-P.xyz);
+    vec3 kd = use_vertex_color ? in_color.rgb : material.kd;
+    v_color = phong(N, V, P.xyz, kd);
+    v_texcoord = texcoord_transform(in_texcoord, in_position);
+    gl_Position = projection * P;
+}
