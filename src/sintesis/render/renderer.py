@@ -51,6 +51,17 @@ class Frame:
 # theirs for the scene sections they handle (mirrors, shadows, …).
 PassFn = Callable[["Renderer", Frame], None]
 SCENE_PASSES: list[tuple[str, PassFn]] = []  # (extras key, pass), run before the opaque pass
+LATE_PASSES: list[tuple[str, PassFn]] = []  # (extras key, pass), run after the transparent pass
+# Scene section → module that registers its passes, imported the first time a scene has that section.
+PASS_MODULES: dict[str, str] = {}
+
+
+def _load_pass_modules(extras: Mapping[str, Any]) -> None:
+    import importlib
+    for key in extras:
+        mod = PASS_MODULES.get(key)
+        if mod:
+            importlib.import_module(mod)
 
 
 class Renderer:
@@ -145,6 +156,8 @@ class Renderer:
         ctx.viewport = frame.viewport
         ctx.scissor = frame.viewport
         self.lights_ubo.write(pack_lights(frame.scene.lights, frame.view))
+        if frame.scene.extras:
+            _load_pass_modules(frame.scene.extras)
         for key, fn in SCENE_PASSES:
             if key in frame.scene.extras:
                 fn(self, frame)
@@ -157,6 +170,9 @@ class Renderer:
         # Listing 7.1: transparent objects after the opaque ones, back to front, depth writes off.
         for it in self.back_to_front(transparent, frame.view):
             self.draw_item(it, frame, depth_test=depth, depth_write=False, blend=it.material.blend)
+        for key, fn in LATE_PASSES:
+            if key in frame.scene.extras:
+                fn(self, frame)
         for it in frame.items:
             if it.material.wireframe is not None and it.mesh.mode in _TRIANGLE_MODES:
                 self.draw_item(it, frame, program=self.program_for("unlit"), color=it.material.wireframe,

@@ -22,7 +22,7 @@ from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
 from .node import Node
 from .scene import Param, Scene, View
-from .schema import CameraSection, MaterialSection, ObjectSection, SceneFile
+from .schema import EXTRA_SECTIONS, OBJECT_FEATURES, CameraSection, MaterialSection, ObjectSection, SceneFile
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -221,7 +221,8 @@ class _Builder:
         scene = Scene(nodes=nodes, camera=camera, lights=lights, background=tuple(d.render.background[:3]),
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
                       samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
-                      output=d.render.output, source=self.path, menu=list(d.menu))
+                      output=d.render.output, source=self.path, menu=list(d.menu),
+                      extras={k: getattr(d, k) for k in EXTRA_SECTIONS if getattr(d, k, None)})
         # Check every expression once now, so a bad name fails at load, not mid-render.
         self.where = ""
         try:
@@ -276,8 +277,14 @@ class _Builder:
                 spec["unit"] = k if spec.get("unit") is None else spec["unit"]
                 bound.append(spec)
             changes["textures"] = bound
+        features = dict(base.features)
         if o.texcoords is not None:
-            changes["features"] = dict(base.features, texcoords=o.texcoords)
+            features["texcoords"] = o.texcoords
+        for k in OBJECT_FEATURES:
+            if getattr(o, k, None) is not None:
+                features[k] = getattr(o, k)
+        if features:
+            changes["features"] = features
         return base.with_(**changes)
 
     def mesh(self, spec: Any) -> Mesh | None:

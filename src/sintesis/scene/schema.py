@@ -167,6 +167,16 @@ class ObjectSection(_Strict):
         return v
 
 
+# Top-level sections that belong to a technique module rather than the core
+# (e.g. "mirrors", "shadows", "particles"): the loader copies each non-empty
+# one into ``Scene.extras`` unchanged, and that module validates and uses it.
+EXTRA_SECTIONS: tuple[str, ...] = ()
+
+# Object keys that belong to technique modules (e.g. "lattice", "bump",
+# "animate"): copied into ``Node.features`` / ``Material.features``.
+OBJECT_FEATURES: tuple[str, ...] = ()
+
+
 class SceneFile(_Strict):
     render: RenderSection = RenderSection()
     camera: CameraSection = CameraSection()
