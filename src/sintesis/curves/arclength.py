@@ -4,7 +4,7 @@ A curve's own parameter u does not move at constant speed: equal steps in u
 bunch up where |Q'(u)| is small. The table stores s(u) = ∫ |Q'(t)| dt at
 nodes spread evenly in u (each interval by Gauss–Legendre quadrature); the
 inverse u(s) starts from linear interpolation in the table and is refined by
-Newton steps u ← u − (s(u) − s*)/|Q'(u)|. This is three.js's ``getPointAt(u)``
+Newton steps u ← u − (s(u) − s*)/|Q'(u)|, kept inside a bracket. This is three.js's ``getPointAt(u)``
 beside ``getPoint(t)``, more accurate than its chord-length table.
 """
 
@@ -41,25 +41,39 @@ class ArcLengthTable:
     def length(self) -> float:
         return float(self.s[-1])
 
-    def u_at(self, fraction, newton_steps: int = 3) -> np.ndarray:
+    def u_at(self, fraction, iterations: int = 40, tol: float = 1e-12) -> np.ndarray:
         """Parameter u where the arc length from the start is ``fraction``·length.
 
         ``fraction`` ∈ [0, 1] (scalar or array); outside raises CurveError.
+        Safeguarded Newton: a step that leaves the bracket [u_lo, u_hi] known to
+        hold the answer is replaced by bisection, so slow stretches of the
+        curve (|Q'| near 0) cannot throw it off.
         """
         f, shape = as_params(fraction, (0.0, 1.0), "arc-length fraction")
         lo, hi = self.curve.domain
         if self.length == 0.0:  # a curve that never moves: any u is as good; keep u linear in s
             return (lo + f * (hi - lo)).reshape(shape)
         target = f * self.length
-        u = np.interp(target, self.s, self.u)
-        # s is non-decreasing, so the table interval bracketing the target brackets the answer:
-        # Newton is kept inside it and cannot run away.
+        # s is non-decreasing, so the table interval bracketing the target brackets the answer.
         k = np.clip(np.searchsorted(self.s, target, side="right") - 1, 0, len(self.s) - 2)
-        for _ in range(newton_steps):
-            s_u = self.s[k] + _speed_integral(self.curve, self.u[k], u)
-            speed = np.linalg.norm(self.curve._evaluate(u, 1), axis=1)
-            step = np.divide(s_u - target, speed, out=np.zeros_like(u), where=speed > 1e-12)
-            u = np.clip(u - step, self.u[k], self.u[k + 1])
+        a, b = self.u[k].copy(), self.u[k + 1].copy()
+        u = np.interp(target, self.s, self.u)
+        active = np.ones(len(u), bool)
+        for _ in range(iterations):
+            idx = np.nonzero(active)[0]
+            if not len(idx):
+                break
+            ui = u[idx]
+            err = self.s[k[idx]] + _speed_integral(self.curve, self.u[k[idx]], ui) - target[idx]
+            speed = np.linalg.norm(self.curve._evaluate(ui, 1), axis=1)
+            below = err < 0
+            a[idx] = np.where(below, ui, a[idx])
+            b[idx] = np.where(below, b[idx], ui)
+            newton = ui - np.divide(err, speed, out=np.full_like(ui, np.inf), where=speed > 0)
+            inside = (newton > a[idx]) & (newton < b[idx])
+            done = (np.abs(err) <= tol * self.length) | (b[idx] - a[idx] <= tol * (hi - lo))
+            u[idx] = np.where(done, ui, np.where(inside, newton, (a[idx] + b[idx]) / 2))
+            active[idx[done]] = False
         return u.reshape(shape)
 
     def point_at(self, fraction) -> np.ndarray:

@@ -31,7 +31,7 @@ def load_mesh(path: str | Path) -> Mesh:
         raise MeshError(f"{p}: {len(verts)} vertices is over the limit of {MAX_VERTICES}")
     attrs = {"position": np.asarray(verts, dtype=np.float32)}
     # trimesh keeps normals read from the file (OBJ "vn") in its cache; it never invents them here.
-    vn = loaded._cache.get("vertex_normals") if hasattr(loaded, "_cache") else None
+    vn = _obj_normals(p) if p.suffix.lower() == ".obj" else None
     uv = getattr(getattr(loaded, "visual", None), "uv", None)
     if uv is not None and len(uv) == len(verts):
         attrs["texcoord"] = np.asarray(uv, dtype=np.float32)
@@ -39,3 +39,17 @@ def load_mesh(path: str | Path) -> Mesh:
         attrs["normal"] = np.asarray(vn, dtype=np.float32)
     mesh = Mesh(attrs, np.asarray(faces, dtype=np.uint32).reshape(-1), "triangles", name=p.stem)
     return mesh
+
+
+def _obj_normals(p: Path):
+    """Normals written in an OBJ file ("vn"), which trimesh.load does not keep; None if absent."""
+    import trimesh
+    try:
+        with open(p, encoding="utf-8", errors="replace") as f:
+            d = trimesh.exchange.obj.load_obj(f, maintain_order=True)
+    except Exception:
+        return None
+    geoms = list(d["geometry"].values()) if "geometry" in d else [d]
+    if len(geoms) != 1:
+        return None
+    return geoms[0].get("vertex_normals")

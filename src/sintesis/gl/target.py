@@ -20,6 +20,17 @@ from .state import clear_stencil
 from ..errors import ContextError, ParameterError
 
 
+_DEFAULT_FBO: dict[int, moderngl.Framebuffer] = {}
+
+
+def default_framebuffer(ctx: moderngl.Context) -> moderngl.Framebuffer:
+    """The context's default framebuffer (name 0), wrapped once."""
+    key = id(ctx)
+    if key not in _DEFAULT_FBO:
+        _DEFAULT_FBO[key] = ctx.detect_framebuffer(0) if ctx.screen is None else ctx.screen
+    return _DEFAULT_FBO[key]
+
+
 class RenderTarget:
     """An offscreen framebuffer the size of the image, with its own resolve target."""
 
@@ -73,9 +84,7 @@ class RenderTarget:
         status = gl.glCheckFramebufferStatus(glc.FRAMEBUFFER)
         if status != glc.FRAMEBUFFER_COMPLETE:
             raise ContextError(f"framebuffer incomplete (status 0x{status:X}) for {w}x{h}, samples={samples}")
-        fbo = self.ctx.detect_framebuffer(fb)
-        self.ctx.screen.use() if self.ctx.screen else None
-        return fbo
+        return self.ctx.detect_framebuffer(fb)
 
     @property
     def width(self) -> int:
@@ -125,6 +134,11 @@ class RenderTarget:
                     obj.release()
                 except Exception:
                     pass
+        # moderngl rebinds its "current" framebuffer after creating others; never leave
+        # it pointing at a name we delete (binding a deleted name is GL_INVALID_OPERATION).
+        current = getattr(self.ctx, "fbo", None)
+        if current is not None and current.glo in self._fbos:
+            default_framebuffer(self.ctx).use()
         for fb in self._fbos:
             glc.delete_framebuffer(fb)
         for rb in self._rbos:

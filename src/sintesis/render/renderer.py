@@ -130,14 +130,29 @@ class Renderer:
         return image
 
     def draw(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
-             camera: Camera | None = None, target: RenderTarget | None = None) -> None:
-        """Draw into ``target`` (the renderer's own by default) without reading back."""
+             camera: Camera | None = None, target: RenderTarget | None = None) -> list[Frame]:
+        """Draw into ``target`` (the renderer's own by default) without reading back; return the frames drawn."""
+        target = target or self.target
+        frames = self.frames(scene, time, overrides, camera, target)
+        target.clear(tuple(scene.background) + (1.0,))
+        for frame in frames:
+            self.draw_frame(frame)
+        self.ctx.scissor = None
+        return frames
+
+    def frames(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
+               camera: Camera | None = None, target: RenderTarget | None = None) -> list[Frame]:
+        """The frames (one per view) :meth:`draw` would draw, without drawing: cameras, matrices, viewports.
+
+        Passes of their own (picking) use these so their transforms match the image's.
+        ``target`` needs only ``size`` and ``fbo``.
+        """
         target = target or self.target
         env = scene.env(time, overrides)
         items = scene.collect(env=env)
-        target.clear(tuple(scene.background) + (1.0,))
         views = [View(camera, fit=False)] if camera is not None else (scene.views or [View(scene.camera, fit=scene.fit)])
         w, h = target.size
+        frames = []
         for view in views:
             x, y, vw, vh = view.rect
             vp = (int(round(x * w)), int(round(y * h)), max(1, int(round(vw * w))), max(1, int(round(vh * h))))
@@ -145,10 +160,9 @@ class Renderer:
             cam = view.camera
             if view.fit:
                 cam = cam.fit(*scene.bounds(items=items), aspect=aspect)
-            frame = Frame(scene, items, cam, cam.view_matrix(), cam.projection_matrix(aspect), vp, env,
-                          float(time), target)
-            self.draw_frame(frame)
-        self.ctx.scissor = None
+            frames.append(Frame(scene, items, cam, cam.view_matrix(), cam.projection_matrix(aspect), vp, env,
+                                float(time), target))
+        return frames
 
     def draw_frame(self, frame: Frame) -> None:
         ctx = self.ctx

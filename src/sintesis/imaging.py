@@ -1,0 +1,352 @@
+"""Image processing on the GPU (chapter 9), over numpy arrays.
+
+Every effect is a fragment shader drawn over a full-screen rectangle (or a
+mesh, for warping and morphing), in ``sintesis/shaders/image/``::
+
+    from sintesis import imaging
+    out = imaging.brightness(img, 1.6)
+    out = imaging.convolve(img, "sharpen", wrap="mirror")
+    out = imaging.chain(img, ["grayscale", ("convolve", "edges"), ("brightness", 1.6)])
+
+Images are (H, W) or (H, W, 1|2|3|4) arrays, uint8 or float32 (other float
+types are processed as float32 and returned in their own type); the result
+has the input's dtype and channels. uint8 images are processed as RGBA8
+(results rounded to the nearest level and clamped to [0, 255]); float32 as
+RGBA32F (not clamped). Effects change the colour and keep the opacity,
+except ``blend``, which mixes all channels as Listing 9.2 does. Row 0 is the
+top of the image; y in effect parameters runs down the rows.
+
+Any size up to the GL texture limit is processed in one go; larger images
+are cut into tiles (with a halo for convolution). ``tile=N`` forces tiles of
+at most N pixels a side.
+
+Functions: :func:`brightness`, :func:`negative`, :func:`grayscale`,
+:func:`blend`, :func:`difference`, :func:`convolve`, :func:`flip`,
+:func:`scale`, :func:`swirl`, :func:`warp`, :func:`morph`,
+:func:`morph_frames`, :func:`fxaa`, :func:`chain`, :func:`apply_post`,
+:func:`draw_lines`, :func:`draw_triangles`; kernels :data:`PRESETS`,
+:func:`parse_kernel`; chain steps :func:`make_pass`, :func:`parse_step`.
+"""
+
+from __future__ import annotations
+
+from typing import Iterator, Sequence
+
+import moderngl
+import numpy as np
+
+from .errors import ImageError, ParameterError
+from .images import to_uint8
+from .passes.image import core
+from .passes.image.antialias import Fxaa, draw_lines, draw_triangles, query_samples
+from .passes.image.color import GREY_WEIGHTS, Blend, Brightness, Difference, Grayscale, Negative
+from .passes.image.convolution import PRESETS, Convolution, as_kernel, even_note, parse_kernel, separate
+from .passes.image.core import Pass
+from .passes.image.geometric import (Flip, Morph, Scale, Swirl, Warp, load_displacement, load_pairs, parse_grid,
+                                     ripple)
+
+__all__ = [
+    "brightness", "negative", "grayscale", "blend", "difference", "convolve", "flip", "scale", "swirl",
+    "warp", "morph", "morph_frames", "fxaa", "chain", "apply_post", "draw_lines", "draw_triangles",
+    "query_samples", "PRESETS", "GREY_WEIGHTS", "parse_kernel", "as_kernel", "even_note", "separate", "make_pass",
+    "parse_step", "EFFECTS", "load_displacement", "load_pairs", "parse_grid", "ripple", "Pass",
+]
+
+
+# --------------------------------------------------------------------------- arrays in and out
+
+class _Image:
+    """An input array made ready for upload, and how to give the result back."""
+
+    def __init__(self, image, what: str = "image"):
+        a = np.asarray(image)
+        if a.dtype == np.uint8 or a.dtype == np.float32:
+            self.dtype = a.dtype
+        elif a.dtype.kind == "f":
+            self.dtype = a.dtype
+            a = a.astype(np.float32)
+        else:
+            raise ImageError(f"{what}: expected a uint8 or float array, got {a.dtype}")
+        self.flat = a.ndim == 2
+        if self.flat:
+            a = a[:, :, None]
+        if a.ndim != 3 or a.shape[2] not in (1, 2, 3, 4):
+            raise ImageError(f"{what}: expected an (H, W) or (H, W, 1|2|3|4) image, got shape {np.shape(image)}")
+        if a.shape[0] == 0 or a.shape[1] == 0:
+            raise ImageError(f"{what}: the image is empty ({a.shape[1]}x{a.shape[0]})")
+        self.array = np.ascontiguousarray(a)
+
+    def like(self, other: "_Image") -> np.ndarray:
+        """``other``'s pixels in this image's dtype (for effects that read two images)."""
+        b = other.array
+        if self.array.dtype == b.dtype:
+            return b
+        if self.array.dtype == np.uint8:
+            return to_uint8(b)
+        return b.astype(np.float32) / 255.0
+
+    def give_back(self, out: np.ndarray) -> np.ndarray:
+        if self.flat and out.shape[2] == 1:
+            out = out[:, :, 0]
+        return out.astype(self.dtype) if out.dtype != self.dtype else out
+
+
+def _run(images: Sequence, passes: Sequence[Pass], tile: int | None = None) -> np.ndarray:
+    if tile is not None and (not isinstance(tile, (int, np.integer)) or tile < 1):
+        raise ParameterError(f"tile must be a positive number of pixels, got {tile!r}")
+    first = _Image(images[0], "image" if len(images) == 1 else "first image")
+    arrays = [first.array]
+    for n, other in enumerate(images[1:], start=2):
+        o = _Image(other, f"image {n}")
+        core.check_same_size(first.array, o.array)
+        arrays.append(first.like(o))
+    return first.give_back(core.process(arrays, passes, tile))
+
+
+# --------------------------------------------------------------------------- effects
+
+def brightness(image, factor: float = 1.6, *, tile: int | None = None) -> np.ndarray:
+    """Listing 9.1: colour × ``factor`` (> 1 brighter, < 1 darker)."""
+    return _run([image], [Brightness(factor)], tile)
+
+
+def negative(image, *, tile: int | None = None) -> np.ndarray:
+    """Section 9.1.2: 1 − colour."""
+    return _run([image], [Negative()], tile)
+
+
+def grayscale(image, weights: str | Sequence[float] = "average", *, tile: int | None = None) -> np.ndarray:
+    """Section 9.1.3: r = g = b = the weighted mean (``"average"``: the book's 1/3 each; ``"rec709"``)."""
+    return _run([image], [Grayscale(weights)], tile)
+
+
+def blend(a, b, alpha: float = 0.5, *, tile: int | None = None) -> np.ndarray:
+    """Listing 9.2: a·(1 − alpha) + b·alpha; ``alpha`` in [0, 1], images of the same size."""
+    return _run([a, b], [Blend(alpha)], tile)
+
+
+def difference(a, b, *, tile: int | None = None) -> np.ndarray:
+    """Exercise 9.1: |a − b| per colour channel."""
+    return _run([a, b], [Difference()], tile)
+
+
+def convolve(image, kernel, *, wrap: str = "clamp", normalize: bool = False, separable: bool | None = None,
+             tile: int | None = None) -> np.ndarray:
+    """Eq 9.1 with any m×n ``kernel``: a preset (``"blur"``, ``"sharpen"``, ``"edges"``), a string
+    ``"0,-1,0;-1,5,-1;0,-1,0"`` or a 2-D array.
+
+    Equals ``scipy.ndimage.correlate`` (origin 0) on the colour channels with
+    mode ``"nearest"`` (``wrap="clamp"``), ``"wrap"`` (``"repeat"``) or
+    ``"reflect"`` (``"mirror"``, GL's mirrored repeat). ``normalize`` divides
+    by the sum of the weights. A rank-1 kernel runs as two 1-D passes
+    (``separable=None`` decides, True/False forces).
+    """
+    return _run([image], [Convolution(kernel, wrap, normalize, separable)], tile)
+
+
+def flip(image, direction: str = "horizontal") -> np.ndarray:
+    """Exercise 9.4: ``"horizontal"`` (left–right), ``"vertical"`` (top–bottom) or ``"both"``."""
+    return _run([image], [Flip(direction)])
+
+
+def scale(image, factor: float) -> np.ndarray:
+    """Section 9.4: scale keeping the aspect ratio to round(factor · size), linear filtering."""
+    return _run([image], [Scale(factor)])
+
+
+def swirl(image, angle: float = 3.0, radius: float = 0.5, center: tuple[float, float] = (0.5, 0.5)) -> np.ndarray:
+    """Figure 9.1: inside a circle (``radius`` × the shorter side) turn by angle·(1 − r/R)²."""
+    return _run([image], [Swirl(angle, radius, center)])
+
+
+def warp(image, displacement="ripple", grid: tuple[int, int] | str = (16, 16)) -> np.ndarray:
+    """Figure 9.5: the image on a grid mesh whose vertices move by ``displacement``.
+
+    ``displacement``: (rows + 1, cols + 1, 2) offsets in pixels (x right, y
+    down), ``"ripple"``, or a file name (see
+    :mod:`sintesis.passes.image.geometric` for the format).
+    """
+    if isinstance(displacement, str) and displacement not in ("ripple",):
+        displacement, grid = load_displacement(displacement, parse_grid(grid) if grid is not None else None)
+    return _run([image], [Warp(displacement, grid)])
+
+
+def morph(a, b, t: float = 0.5, grid: tuple[int, int] | str = (16, 16), displacement=None, pairs=None) -> np.ndarray:
+    """Section 9.4: frame ``t`` (0 = a, 1 = b) of the morph from ``a`` to ``b``.
+
+    ``pairs`` (N × [xa, ya, xb, yb], pixels) or ``displacement`` (offsets of
+    the mesh on b) say where things of ``a`` are in ``b``; with neither the
+    morph is a cross-dissolve.
+    """
+    return _run([a, b], [Morph(t, grid, displacement, pairs)])
+
+
+def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16), displacement=None,
+                 pairs=None) -> Iterator[np.ndarray]:
+    """The ``frames`` frames of the morph from ``a`` (first) to ``b`` (last), uploading each image once."""
+    try:
+        n = int(frames)
+    except (TypeError, ValueError):
+        raise ParameterError(f"frames must be a whole number, got {frames!r}") from None
+    if n < 2:
+        raise ParameterError(f"a morph needs at least 2 frames, got {frames!r}")
+    first = _Image(a, "first image")
+    second = _Image(b, "second image")
+    core.check_same_size(first.array, second.array)
+    passes = [Morph(k / (n - 1), grid, displacement, pairs) for k in range(n)]
+    h, w = first.array.shape[:2]
+    gl = core.image_gl()
+    if max(w, h) > gl.limit:
+        raise ParameterError(f"image {w}x{h} exceeds the texture limit of {gl.limit} pixels a side; "
+                             "morph cannot be processed in tiles")
+    components = max(first.array.shape[2], second.array.shape[2])
+    tex = [core.upload(gl.ctx, first.array), core.upload(gl.ctx, first.like(second))]
+    try:
+        with core.SurfacePool(gl.ctx) as pool:
+            for p in passes:
+                out = pool.take((w, h), core.work_dtype(tex[0]))
+                p.apply(gl, tex, out, pool)
+                frame = first.give_back(out.read(components))
+                pool.give(out)
+                yield frame
+    finally:
+        for t in tex:
+            t.release()
+
+
+def fxaa(image) -> np.ndarray:
+    """Fast approximate antialiasing (FXAA 3.11 quality) of a finished image."""
+    return _run([image], [Fxaa()])
+
+
+# --------------------------------------------------------------------------- chains
+
+def _as_bool(v) -> bool:
+    if isinstance(v, str):
+        if v.lower() in ("1", "true", "yes", "on", "normalize"):
+            return True
+        if v.lower() in ("0", "false", "no", "off"):
+            return False
+        raise ParameterError(f"expected true or false, got {v!r}")
+    return bool(v)
+
+
+def _as_float(v) -> float:
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        raise ParameterError(f"expected a number, got {v!r}") from None
+
+
+# Chain step name → (pass, its parameters in order with their converters for text).
+EFFECTS: dict[str, tuple[type, list[tuple[str, object]]]] = {
+    "brightness": (Brightness, [("factor", _as_float)]),
+    "negative": (Negative, []),
+    "grayscale": (Grayscale, [("weights", str)]),
+    "convolve": (Convolution, [("kernel", str), ("wrap", str), ("normalize", _as_bool), ("separable", _as_bool)]),
+    "flip": (Flip, [("horizontal", str)]),
+    "scale": (Scale, [("factor", _as_float)]),
+    "swirl": (Swirl, [("angle", _as_float), ("radius", _as_float)]),
+    "warp": (Warp, [("displacement", str), ("grid", str)]),
+    "fxaa": (Fxaa, []),
+}
+ALIASES = {"greyscale": "grayscale", "grey": "grayscale", "gray": "grayscale", "convolution": "convolve"}
+
+
+def make_pass(step) -> Pass:
+    """A chain step → a pass.
+
+    A step is a :class:`Pass`, a name (``"negative"``), a text step
+    (``"brightness:1.6"``, ``"convolve:edges:mirror"``, ``"swirl:3:radius=0.4"``)
+    or a tuple ``(name, *args[, {keyword: value}])``.
+    """
+    if isinstance(step, Pass):
+        return step
+    if isinstance(step, str):
+        return parse_step(step)
+    if isinstance(step, (tuple, list)) and step and isinstance(step[0], str):
+        name = ALIASES.get(step[0], step[0])
+        args = list(step[1:])
+        kwargs = args.pop() if args and isinstance(args[-1], dict) else {}
+        if name not in EFFECTS:
+            raise ParameterError(f"chain step {step[0]!r}: unknown effect (expected one of {', '.join(EFFECTS)})")
+        cls, params = EFFECTS[name]
+        if name == "warp" and args and isinstance(args[0], str) and args[0] != "ripple":
+            disp, grid = load_displacement(args[0], parse_grid(args[1]) if len(args) > 1 else kwargs.get("grid"))
+            args, kwargs = [disp, grid], {}
+        if len(args) > len(params):
+            raise ParameterError(f"chain step {name}: takes at most {len(params)} values, got {len(args)}")
+        try:
+            return cls(*args, **kwargs)
+        except TypeError as exc:
+            raise ParameterError(f"chain step {name}: {exc}") from None
+    raise ParameterError(f"chain step {step!r}: expected a name, 'name:value…' or (name, value, …)")
+
+
+def parse_step(text: str) -> Pass:
+    """``"name[:value[:value…]]"``, values positional or ``key=value`` (see :data:`EFFECTS`)."""
+    name, *values = text.strip().split(":")
+    name = ALIASES.get(name, name)
+    if name not in EFFECTS:
+        raise ParameterError(f"chain step {text!r}: unknown effect {name!r} (expected one of {', '.join(EFFECTS)})")
+    cls, params = EFFECTS[name]
+    convert = dict(params)
+    args, kwargs = [], {}
+    for v in values:
+        key, eq, val = v.partition("=")
+        if eq and key in convert:
+            target, raw = key, val
+        elif not eq or not key.isidentifier():
+            if kwargs:
+                raise ParameterError(f"chain step {text!r}: a positional value after key=value")
+            if len(args) >= len(params):
+                raise ParameterError(f"chain step {text!r}: {name} takes at most {len(params)} values")
+            target, raw = params[len(args)][0], v
+        else:
+            raise ParameterError(f"chain step {text!r}: {name} has no parameter {key!r} "
+                                 f"(expected {', '.join(convert) or 'none'})")
+        try:
+            value = convert[target](raw)
+        except ParameterError as exc:
+            raise ParameterError(f"chain step {text!r}: {target}: {exc}") from None
+        if eq and key in convert:
+            kwargs[target] = value
+        else:
+            args.append(value)
+    return make_pass((name, *args, kwargs))
+
+
+def chain(image, steps: Sequence, *, tile: int | None = None) -> np.ndarray:
+    """Several effects in one go: one upload, passes ping-ponging between two framebuffers, one download.
+
+    ``steps`` as in :func:`make_pass`, e.g. ``["grayscale", ("convolve",
+    "edges"), ("brightness", 1.6)]``. Intermediate results keep the input's
+    format, so the result equals the effects applied one by one.
+    """
+    if isinstance(steps, (str, Pass)):
+        steps = [steps]
+    passes = [make_pass(s) for s in steps]
+    if not passes:
+        raise ParameterError("chain needs at least one effect")
+    for p in passes:
+        if p.inputs != 1:
+            raise ParameterError(f"chain step {p.describe()}: needs two images; chains take one")
+    return _run([image], passes, tile)
+
+
+def apply_post(image_or_texture, effects: Sequence) -> np.ndarray | moderngl.Texture:
+    """Post-processing for a rendered frame: ``effects`` as in :func:`chain` (e.g. ``["fxaa"]``).
+
+    A numpy image gives a numpy image. A moderngl texture (a renderer's
+    resolved colour, ``RenderTarget.texture()``) is processed on the GPU
+    with no download and gives a new texture the caller owns and releases;
+    the source texture's filter and wrap are restored.
+    """
+    if isinstance(effects, (str, Pass)):
+        effects = [effects]
+    passes = [make_pass(s) for s in effects]
+    if not passes:
+        return image_or_texture
+    if isinstance(image_or_texture, moderngl.Texture):
+        return core.texture_chain(image_or_texture, passes)
+    return chain(image_or_texture, passes)
