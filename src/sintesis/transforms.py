@@ -180,7 +180,9 @@ def normal_matrix(m: ArrayLike) -> np.ndarray:
 
     Equal to the inverse transpose up to the factor det(M), which the shader's
     normalisation removes; unlike the inverse it exists for singular matrices
-    (a scale of zero flattens a mesh, its normals still point somewhere).
+    (a scale of zero flattens a mesh, its normals still point somewhere). The
+    sign of det is removed so a mirrored model (Exercise 3.1) keeps its
+    normals pointing out.
     """
     a = np.asarray(m, dtype=np.float64)[:3, :3]
     # The cofactor matrix; adj(A) = cof(A)ᵀ, so transpose(adj(A)) = cof(A).
@@ -188,8 +190,10 @@ def normal_matrix(m: ArrayLike) -> np.ndarray:
     cof[0] = np.cross(a[1], a[2])
     cof[1] = np.cross(a[2], a[0])
     cof[2] = np.cross(a[0], a[1])
-    # cof rows computed this way are columns of the adjugate; keep the sign of
-    # det so a mirrored model keeps its outward normals.
+    # cof = det(A)·A⁻ᵀ: for a mirroring matrix (det < 0) that would turn the
+    # normals inwards, so take the sign of det out (the length is normalised later).
+    if np.linalg.det(a) < 0:
+        cof = -cof
     return cof.astype(np.float32)
 
 

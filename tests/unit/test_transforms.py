@@ -86,7 +86,13 @@ def test_normal_matrix_is_inverse_transpose_up_to_scale(k):
     n = T.normal_matrix(m).astype(np.float64)
     ref = g(glm.transpose(glm.inverse(glm.mat3(glm.mat4(*m.T.reshape(-1).tolist())))))
     det = np.linalg.det(m[:3, :3].astype(np.float64))
-    np.testing.assert_allclose(n, ref * det, rtol=1e-4, atol=1e-5)
+    np.testing.assert_allclose(n, ref * abs(det), rtol=1e-4, atol=1e-5)
+
+
+def test_normal_matrix_of_a_mirror_keeps_normals_outward():
+    m = T.scale([-1.0, 2.0, 1.0])
+    n = T.normal_matrix(m) @ np.array([1.0, 0.0, 0.0])   # the +X face's normal
+    assert n[0] < 0  # the face moved to −X; its outward normal points to −X
 
 
 def test_normal_matrix_of_singular_matrix():

@@ -74,3 +74,14 @@ def examples_dir() -> Path:
 
 def scene_path(name: str) -> Path:
     return examples_dir() / "scenes" / name
+
+
+def render_file(name: str, size: tuple[int, int] | None = None, sets: tuple[str, ...] = (), time: float = 0.0,
+                samples: int | None = None) -> np.ndarray:
+    """Render one of the example scenes (``examples/scenes/NAME``) for a gallery entry."""
+    from ..render import render_scene
+    from ..scene import load_scene
+    scene = load_scene(scene_path(name), sets)
+    w, h = size or scene.size
+    k = min(1.0, 256 / max(w, h))
+    return render_scene(scene, max(1, int(w * k)), max(1, int(h * k)), samples=samples, time=time)

@@ -7,8 +7,16 @@ from typing import Sequence
 import numpy as np
 
 
+_FONTS = ("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "DejaVuSans.ttf")
+
+
 def _font(size: int):
     from PIL import ImageFont
+    for f in _FONTS:  # DejaVu has the book's symbols (α, ·, −, ⇄); Pillow's default may not
+        try:
+            return ImageFont.truetype(f, size)
+        except OSError:
+            continue
     try:
         return ImageFont.load_default(size=size)
     except TypeError:  # Pillow < 10.1

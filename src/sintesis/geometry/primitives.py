@@ -143,7 +143,15 @@ def quad() -> Mesh:
                 np.array([0, 1, 2, 0, 2, 3]), name="quad")
 
 
+def axes(length: float = 1.0) -> Mesh:
+    """The coordinate axes as three coloured lines: X red, Y green, Z blue (as the book draws them)."""
+    pos = [(0, 0, 0), (length, 0, 0), (0, 0, 0), (0, length, 0), (0, 0, 0), (0, 0, length)]
+    col = [(1, 0, 0), (1, 0, 0), (0, 0.7, 0), (0, 0.7, 0), (0, 0, 1), (0, 0, 1)]
+    return Mesh({"position": pos, "color": col}, mode="lines", name="axes")
+
+
 PRIMITIVES: dict[str, Callable[..., Mesh]] = {
+    "axes": axes,
     "cube": cube, "sphere": sphere, "torus": torus, "cone": cone, "cylinder": cylinder,
     "plane": plane, "quad": quad,
 }

@@ -243,6 +243,7 @@ class Renderer:
         prog.set_if_present("point_size", float(m.features.get("point_size", 4.0)))
         prog.set_if_present("srgb_output", frame.scene.output == "srgb")
         prog.set_if_present("double_sided", m.double_sided)
+        prog.set_if_present("orthographic", frame.camera.projection == "ortho")
         if m.lit:
             prog.set_if_present("material.ka", m.ka)
             prog.set_if_present("material.kd", m.kd)

@@ -86,27 +86,39 @@ class Camera:
     def fit(self, lo, hi, aspect: float = 1.0, margin: float = 1.05) -> "Camera":
         """The same view direction, moved and sized so the box [lo, hi] is whole in view.
 
-        Uses the box's bounding sphere: for a perspective camera the eye moves
-        along its view axis to the distance at which the sphere fits both the
-        vertical and horizontal angles; for a parallel camera the half-height
-        becomes the radius (explicit left/right/bottom/top are replaced).
+        The target moves to the box's centre. A perspective camera's eye moves
+        along its view axis to the least distance at which every corner of the
+        box is inside both the vertical and the horizontal angle; a parallel
+        camera's half-height becomes the largest extent of the corners seen
+        along the view axis (explicit left/right/bottom/top are replaced).
         """
         lo, hi = np.asarray(lo, float), np.asarray(hi, float)
         centre = (lo + hi) / 2
         radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-6) * margin
         direction = np.subtract(self.eye, self.target)
         direction = direction / np.linalg.norm(direction)
+        box = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
         if self.projection == "perspective":
-            half_v = np.radians(self.fovy) / 2
-            half_h = np.arctan(np.tan(half_v) * aspect)
-            dist = radius / np.sin(min(half_v, half_h))
-            eye = centre + direction * dist
-            return self.with_(eye=tuple(eye), target=tuple(centre), near=max(dist - radius * 1.5, dist * 1e-3),
-                              far=dist + radius * 1.5)
-        h = radius / min(1.0, aspect)
+            # Tight fit: put the eye on the view axis through the box centre at the
+            # least distance D at which every corner is inside both half-angles.
+            tan_v = np.tan(np.radians(self.fovy) / 2) / margin
+            tan_h = tan_v * aspect
+            axes = self.with_(eye=tuple(centre + direction), target=tuple(centre)).view_matrix()[:3, :3]
+            rel = (box - centre) @ axes.T.astype(np.float64)  # x right, y up, z towards the eye
+            dist = float(np.max(rel[:, 2] + np.maximum(np.abs(rel[:, 0]) / tan_h, np.abs(rel[:, 1]) / tan_v)))
+            dist = max(dist, radius * 1e-3)
+            depth = dist - rel[:, 2]
+            near = max(float(depth.min()) * 0.9, dist * 1e-3)
+            return self.with_(eye=tuple(centre + direction * dist), target=tuple(centre), near=near,
+                              far=float(depth.max()) * 1.1 + 1e-6)
+        # Parallel: fit the box's corners as seen along the view axis (tighter than the sphere).
         dist = radius * 3
-        return self.with_(eye=tuple(centre + direction * dist), target=tuple(centre), left=None, right=None,
-                          bottom=None, top=None, ortho_height=h, near=dist - radius * 1.5, far=dist + radius * 1.5)
+        cam = self.with_(eye=tuple(centre + direction * dist), target=tuple(centre), left=None, right=None,
+                         bottom=None, top=None, near=dist - radius * 1.5, far=dist + radius * 1.5)
+        v = np.c_[box, np.ones(len(box))] @ cam.view_matrix().T.astype(np.float64)
+        half_w = np.abs(v[:, 0]).max() * margin
+        half_h = np.abs(v[:, 1]).max() * margin
+        return cam.with_(ortho_height=float(max(half_h, half_w / aspect, 1e-6)))
 
     def as_projection(self, projection: str) -> "Camera":
         """Switch parallel ⇄ perspective keeping what is at the target the same size (Exercise 4.3).

@@ -9,7 +9,8 @@ directional light L = −direction. Spot: the cone test uses the angle between
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
+from typing import Any, Mapping
 
 import numpy as np
 
@@ -39,6 +40,8 @@ class Light:
     cutoff: float = 30.0  # degrees, half-angle of the spot cone
     exponent: float = 0.0
     name: str = ""
+    # Expression components of position/direction (animated lights, C12.1): {"position": [x, "5*cos(time)", z]}.
+    expressions: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self):
         if self.type not in LIGHT_TYPES:
@@ -55,3 +58,11 @@ class Light:
             raise ParameterError(f"spot cut-off must be in [0, 90] degrees, got {self.cutoff}")
         if self.exponent < 0:
             raise ParameterError(f"spot exponent must be ≥ 0, got {self.exponent}")
+
+    def at(self, env: Mapping[str, float]) -> "Light":
+        """This light with its expression components evaluated in ``env`` (itself when it has none)."""
+        if not self.expressions:
+            return self
+        from .expressions import value
+        changes = {k: tuple(value(x, env) for x in v) for k, v in self.expressions.items()}
+        return replace(self, expressions={}, **changes)

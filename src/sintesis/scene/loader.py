@@ -138,10 +138,42 @@ def read_toml(path: Path) -> dict:
         raise SceneError(f"{path}: not valid TOML: {exc}") from None
 
 
+MAX_BASE_DEPTH = 8
+
+
+def merge(base: dict, over: Mapping) -> dict:
+    """``over`` on top of ``base``: tables merge key by key, everything else (arrays too) replaces."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0) -> dict:
+    """Read a scene file; a top-level ``base = "other.toml"`` is read first and this file merged over it.
+
+    Objects and other arrays of the base are kept unless this file gives the
+    same array; parameters and other tables merge key by key.
+    """
+    raw = read_toml(path)
+    ref = raw.pop("base", None)
+    if ref is None:
+        return raw
+    if not isinstance(ref, str):
+        raise SceneError(f"{path}: base: expected the path of another scene file")
+    if depth >= MAX_BASE_DEPTH:
+        raise SceneError(f"{path}: base: more than {MAX_BASE_DEPTH} levels of base scenes (a cycle?)")
+    folder = path.parent.resolve()
+    base_path = (folder / ref).resolve()
+    if not allow_outside and not base_path.is_relative_to(folder):
+        raise SceneError(f"{path}: base: {ref!r} is outside the scene's folder (use --allow-outside to permit it)")
+    return merge(read_with_base(base_path, allow_outside, depth + 1), raw)
+
+
 def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: bool = False) -> Scene:
     """Read, validate and build a scene file; ``overrides`` are ``NAME=VALUE`` strings."""
     path = Path(path)
-    raw = read_toml(path)
+    raw = read_with_base(path, allow_outside)
     raw = apply_overrides(raw, overrides, path)
     return build_scene(raw, path, allow_outside)
 

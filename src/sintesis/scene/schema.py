@@ -7,9 +7,11 @@ that may change at render time accept an expression string instead
 
 from __future__ import annotations
 
-from typing import Any, Literal, Optional, Union
+from typing import Annotated, Any, Literal, Optional, Union
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+from ..animation.sections import AnimateSection, AnimationSection, ParticleSection  # chapter 12
 
 Number = Union[float, str]  # a number or an expression
 Vec3 = list[float]
@@ -76,8 +78,8 @@ class ViewSection(_Strict):
 class LightSection(_Strict):
     name: str = ""
     type: Literal["directional", "point", "spot"] = "directional"
-    position: Vec3 = [0.0, 10.0, 10.0]
-    direction: Vec3 = [0.0, -1.0, -1.0]
+    position: list[Number] = [0.0, 10.0, 10.0]  # numbers or expressions (animated lights, C12.1)
+    direction: list[Number] = [0.0, -1.0, -1.0]
     La: Color = [0.2, 0.2, 0.2]
     Ld: Color = [1.0, 1.0, 1.0]
     Ls: Color = [1.0, 1.0, 1.0]
@@ -132,7 +134,7 @@ class ObjectSection(_Strict):
     color: Color = [1.0, 1.0, 1.0]
     material: Union[str, MaterialSection, None] = None
     shading: Optional[Literal["unlit", "flat", "gouraud", "phong"]] = None
-    alpha: Optional[float] = Field(None, ge=0, le=1)
+    alpha: Optional[Union[Annotated[float, Field(ge=0, le=1)], str]] = None  # or an expression (fades, C12.1)
     blend: Literal["alpha", "additive"] = "alpha"
     double_sided: bool = False
     vertex_colors: bool = True
@@ -144,6 +146,7 @@ class ObjectSection(_Strict):
     children: list["ObjectSection"] = []
     visible: Union[bool, str] = True
     pickable: bool = True
+    animate: Optional[AnimateSection] = None  # shader animation (chapter 12)
 
     _c = field_validator("color")(_fixed(3, "color"))
 
@@ -170,11 +173,11 @@ class ObjectSection(_Strict):
 # Top-level sections that belong to a technique module rather than the core
 # (e.g. "mirrors", "shadows", "particles"): the loader copies each non-empty
 # one into ``Scene.extras`` unchanged, and that module validates and uses it.
-EXTRA_SECTIONS: tuple[str, ...] = ()
+EXTRA_SECTIONS: tuple[str, ...] = ("animation", "particles")
 
 # Object keys that belong to technique modules (e.g. "lattice", "bump",
 # "animate"): copied into ``Node.features`` / ``Material.features``.
-OBJECT_FEATURES: tuple[str, ...] = ()
+OBJECT_FEATURES: tuple[str, ...] = ("animate",)
 
 
 class SceneFile(_Strict):
@@ -186,3 +189,5 @@ class SceneFile(_Strict):
     materials: dict[str, MaterialSection] = {}
     objects: list[ObjectSection] = []
     menu: list[dict[str, Any]] = []
+    animation: Optional[AnimationSection] = None  # keyframes, paths, camera path (chapter 12)
+    particles: list[ParticleSection] = []  # GPU particle systems (section 12.3)

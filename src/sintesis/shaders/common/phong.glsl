@@ -10,6 +10,12 @@ struct Material {
 };
 
 uniform Material material;
+uniform bool orthographic;  // parallel projection: the viewer is at infinity along +Z (eye space)
+
+// V: unit vector from the surface point (eye space) towards the viewer.
+vec3 view_vector(vec3 P) {
+    return orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-P);
+}
 
 // One light: ambient + attenuation·spot·(diffuse + specular).
 // N: unit normal, V: unit vector to the viewer, P: eye-space position.

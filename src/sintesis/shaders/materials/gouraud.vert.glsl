@@ -24,7 +24,7 @@ out vec2 v_texcoord;
 void main() {
     vec4 P = view * model * vec4(in_position, 1.0);
     vec3 N = normalize(normal_matrix * in_normal);
-    vec3 V = normalize(-P.xyz);
+    vec3 V = view_vector(P.xyz);
     vec3 kd = use_vertex_color ? in_color.rgb : material.kd;
     v_color = phong(N, V, P.xyz, kd);
     v_texcoord = texcoord_transform(in_texcoord, in_position);

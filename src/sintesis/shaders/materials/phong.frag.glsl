@@ -16,7 +16,7 @@ out vec4 frag_color;
 void main() {
     vec3 N = normalize(v_normal);
     if (double_sided && !gl_FrontFacing) N = -N;  // light the back of an open surface
-    vec3 V = normalize(-v_position);
+    vec3 V = view_vector(v_position);
     vec3 kd = (use_vertex_color ? v_color : material.kd) * texture_color(v_texcoord);
     frag_color = encode_output(vec4(phong(N, V, v_position, kd), alpha));
 }

@@ -1,0 +1,66 @@
+"""``sintesis gallery``: every gallery entry to PNG, with an index.html."""
+
+from __future__ import annotations
+
+import fnmatch
+import html
+import sys
+import time
+from pathlib import Path
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("gallery", help="render every figure, listing and exercise to PNG + index.html")
+    p.add_argument("-o", "--output", type=Path, default=Path("gallery"), help="output folder (default gallery/)")
+    p.add_argument("--only", default="*", help="glob of entry ids to render (default all)")
+    p.add_argument("--list", action="store_true", help="list the entries and exit")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from .._atomic import atomic_path
+    from ..errors import SintesisError
+    from ..gallery import entries
+    from ..images import write_image
+    chosen = [e for e in entries() if fnmatch.fnmatch(e.id, args.only)]
+    if args.list:
+        for e in chosen:
+            print(f"{e.id:<28} ch{e.chapter:<3} {', '.join(e.spec):<16} {e.title}")
+        return 0
+    if not chosen:
+        raise SintesisError(f"no gallery entry matches {args.only!r}")
+    out = args.output
+    out.mkdir(parents=True, exist_ok=True)
+    rows, failed = [], 0
+    t0 = time.perf_counter()
+    for e in chosen:
+        t = time.perf_counter()
+        try:
+            img = e.render()
+        except SintesisError as exc:
+            failed += 1
+            print(f"{e.id}: FAILED: {exc}", file=sys.stderr)
+            continue
+        write_image(out / f"{e.id}.png", img)
+        rows.append(e)
+        print(f"{e.id:<28} {img.shape[1]}x{img.shape[0]}  {time.perf_counter() - t:5.2f} s")
+    with atomic_path(out / "index.html") as tmp:
+        tmp.write_text(_index(rows), encoding="utf-8")
+    print(f"{len(rows)} entries in {time.perf_counter() - t0:.1f} s → {out}/index.html")
+    return 1 if failed else 0
+
+
+def _index(entries) -> str:
+    cells = []
+    chapter = None
+    for e in entries:
+        if e.chapter != chapter:
+            chapter = e.chapter
+            cells.append(f"<h2>Chapter {chapter}</h2>")
+        cells.append(f'<figure><img src="{html.escape(e.id)}.png" alt="{html.escape(e.title)}">'
+                     f"<figcaption><b>{html.escape(e.id)}</b> — {html.escape(e.title)}"
+                     f"<br><small>{html.escape(', '.join(e.spec))}</small></figcaption></figure>")
+    return ("<!doctype html><meta charset='utf-8'><title>sintesis gallery</title>"
+            "<style>body{font-family:sans-serif;margin:2em}figure{display:inline-block;margin:1em;"
+            "vertical-align:top;max-width:540px}img{image-rendering:pixelated;border:1px solid #ccc}</style>"
+            "<h1>sintesis gallery</h1>" + "\n".join(cells))

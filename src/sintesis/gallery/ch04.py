@@ -1,0 +1,51 @@
+"""Chapter 4: viewing in 3D — parallel views, projection switching, depth buffer, clipping."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import entry, render_file
+from .compose import tile
+
+
+@entry("exercise-4.2", "Four parallel views of the crane: along X, Y, Z and (1, 1, 1) (Exercise 4.2)",
+       spec=("C4.1", "C4.5"), chapter=4, source="Exercise 4.2")
+def exercise_4_2() -> np.ndarray:
+    return render_file("crane_views.toml", (256, 256))
+
+
+@entry("exercise-4.3", "Perspective ⇄ parallel with the same camera matrix (Exercise 4.3)", spec=("C4.1", "C4.5"),
+       chapter=4, source="Exercise 4.3")
+def exercise_4_3() -> np.ndarray:
+    from ..render import render_scene
+    from ..scene import load_scene
+    from . import scene_path
+    sc = load_scene(scene_path("crane.toml"), ("crane.ground=0",))
+    cam = sc.camera.fit(*sc.bounds(), aspect=4 / 3)
+    persp = render_scene(sc.__class__(**{**sc.__dict__, "camera": cam}), 128, 96)
+    par = render_scene(sc.__class__(**{**sc.__dict__, "camera": cam.as_projection("ortho")}), 128, 96)
+    return tile([persp, par], ["perspective", "parallel, same lookAt"])
+
+
+@entry("figure-4.5", "Depth buffer off and on (figure 4.5, Listing 4.1)", spec=("C4.2", "C4.5"), chapter=4,
+       source="Figure 4.5")
+def figure_4_5() -> np.ndarray:
+    off = render_file("depth_test.toml", (128, 128), ("render.depth_test=false",))
+    on = render_file("depth_test.toml", (128, 128))
+    return tile([off, on], ["without depth test", "with depth test"])
+
+
+@entry("clipping", "Clipping against the view volume: near plane cutting the crane", spec=("C4.3",), chapter=4,
+       source="Section 4.3")
+def clipping() -> np.ndarray:
+    full = render_file("crane.toml", (160, 120))
+    cut = render_file("crane.toml", (160, 120), ("camera.near=24.0", "camera.far=32.0"))
+    return tile([full, cut], ["near 0.5, far 200", "near 24, far 32"])
+
+
+@entry("reshape-aspect", "Reshape keeps the projection's aspect equal to the viewport's", spec=("C4.4",), chapter=4,
+       source="Section 4.4")
+def reshape() -> np.ndarray:
+    wide = render_file("exercise_3_2.toml", (200, 100))
+    tall = render_file("exercise_3_2.toml", (100, 200))
+    return tile([wide, tall], ["200×100", "100×200"])

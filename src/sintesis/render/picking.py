@@ -1,0 +1,343 @@
+"""Picking (section 10.3, Listings 10.2 and 10.3): which object is under a pixel.
+
+The book's method: draw the scene again into an offscreen framebuffer of the
+window's size (colour + depth) with every selectable object in its own flat
+colour, read the pixel under the cursor (flipping y) and turn the colour back
+into the object. Here the colour is the object's 24-bit ID
+(:attr:`DrawItem.id`, 1-based; 0 is the background) split into the bytes of
+an RGB8 target, which is exact for IDs up to 2²⁴ − 1 because that pass has
+no blending, no multisampling, no sRGB conversion and no dithering.
+
+Beyond the book, a second (integer) attachment holds ``gl_PrimitiveID`` and
+``gl_InstanceID``, so a pick also says which triangle (or line, or point) and
+which instance was hit; the depth buffer gives the depth, and unprojecting
+with the inverse of projection·view gives the world position of the click.
+
+The pass is drawn only when asked (:meth:`Picker.pick`), never every frame,
+and a single pick rasterises only the pixel asked for (a one-pixel scissor):
+the answer is the same as for the whole buffer, at a fraction of the cost.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import moderngl
+import numpy as np
+
+from ..errors import ParameterError
+from ..gl import _glcalls as glc
+from ..scene.camera import Camera
+from ..scene.scene import DrawItem, Scene
+from .renderer import Frame, Renderer
+
+MAX_ID = (1 << 24) - 1
+BACKGROUND = 0
+NO_PRIMITIVE = -1
+_GL_COLOR = 0x1800
+_GL_DITHER = 0x0BD0
+_GL_FRAMEBUFFER_SRGB = 0x8DB9
+PROGRAM = "picking/id"
+
+
+# --- the encoding ---------------------------------------------------------
+def encode_ids(ids) -> np.ndarray:
+    """IDs (any shape, 0 … 2²⁴ − 1) → (…, 3) uint8 colours: red = low byte, blue = high byte."""
+    a = np.asarray(ids)
+    if a.size and (a.min() < 0 or a.max() > MAX_ID):
+        raise ParameterError(f"picking IDs must be in 0..{MAX_ID} (24 bits), got {a.min()}..{a.max()}")
+    a = a.astype(np.uint32)
+    return np.stack([a & 0xFF, (a >> 8) & 0xFF, (a >> 16) & 0xFF], axis=-1).astype(np.uint8)
+
+
+def decode_ids(rgb) -> np.ndarray:
+    """(…, 3 or 4) uint8 colours → uint32 IDs (alpha ignored)."""
+    c = np.asarray(rgb)
+    if c.dtype != np.uint8 or c.shape[-1] not in (3, 4):
+        raise ParameterError(f"decode_ids: expected (..., 3|4) uint8 colours, got {c.dtype} {c.shape}")
+    c = c[..., :3].astype(np.uint32)
+    return c[..., 0] | (c[..., 1] << 8) | (c[..., 2] << 16)
+
+
+def unproject(x: float, y: float, depth: float, view: np.ndarray, projection: np.ndarray,
+              viewport: Sequence[int]) -> np.ndarray:
+    """Window position (GL convention: y up, pixel centres at +0.5) and depth in [0, 1] → world point.
+
+    Inverts the viewport (eq 4.4 in OpenGL's form), the perspective division
+    and projection·view.
+    """
+    vx, vy, vw, vh = viewport
+    ndc = np.array([2.0 * (x - vx) / vw - 1.0, 2.0 * (y - vy) / vh - 1.0, 2.0 * depth - 1.0, 1.0])
+    p = np.linalg.inv(np.asarray(projection, np.float64) @ np.asarray(view, np.float64)) @ ndc
+    return (p[:3] / p[3]).astype(np.float64)
+
+
+# --- results --------------------------------------------------------------
+@dataclass(frozen=True)
+class Pick:
+    """What is under one pixel.
+
+    ``pixel`` is in window coordinates (origin top-left); ``primitive`` the
+    index of the primitive within the object's draw (for a triangle mesh, the
+    triangle: ``item.mesh.triangles()[primitive]``); ``instance`` the
+    ``gl_InstanceID`` (0 for a plain object); ``depth`` window depth in
+    [0, 1]; ``world`` the world position of the pixel's centre on the surface.
+    """
+
+    id: int
+    name: str
+    item: DrawItem
+    pixel: tuple[int, int]
+    primitive: int
+    instance: int
+    depth: float
+    world: np.ndarray
+    view: int = 0
+
+    @property
+    def triangle(self) -> np.ndarray | None:
+        """Vertex indices of the triangle hit, for meshes drawn as triangles."""
+        if self.item.mesh.mode != "triangles" or self.primitive < 0:
+            return None
+        tris = self.item.mesh.triangles()
+        return tris[self.primitive] if self.primitive < len(tris) else None
+
+
+@dataclass
+class IdBuffer:
+    """The whole picking pass read back; every array has its first row at the top of the image."""
+
+    ids: np.ndarray        # (H, W) uint32, 0 = background
+    primitive: np.ndarray  # (H, W) int32, -1 = none
+    instance: np.ndarray   # (H, W) int32
+    depth: np.ndarray      # (H, W) float32, window depth
+    frames: list[Frame]
+    items: dict[int, DrawItem]
+
+    def at(self, x: int, y: int) -> Pick | None:
+        h, w = self.ids.shape
+        x, y = _check_pixel(x, y, w, h)
+        i = int(self.ids[y, x])
+        if i == BACKGROUND or i not in self.items:
+            return None
+        return _make_pick(i, self.items[i], x, y, int(self.primitive[y, x]), int(self.instance[y, x]),
+                          float(self.depth[y, x]), self.frames, h)
+
+
+def _check_pixel(x, y, w: int, h: int) -> tuple[int, int]:
+    try:
+        xi, yi = int(np.floor(float(x))), int(np.floor(float(y)))
+    except (TypeError, ValueError):
+        raise ParameterError(f"pixel ({x!r}, {y!r}): expected two numbers") from None
+    if not (0 <= xi < w and 0 <= yi < h):
+        raise ParameterError(f"pixel ({xi}, {yi}) is outside the {w}x{h} image (x in 0..{w - 1}, y in 0..{h - 1})")
+    return xi, yi
+
+
+def _frame_at(frames: list[Frame], gx: int, gy: int) -> int:
+    """Index of the (last drawn, so topmost) view whose viewport holds GL pixel (gx, gy)."""
+    for k in range(len(frames) - 1, -1, -1):
+        x, y, w, h = frames[k].viewport
+        if x <= gx < x + w and y <= gy < y + h:
+            return k
+    return -1
+
+
+def _make_pick(i, item, x, y, prim, inst, depth, frames, height) -> Pick:
+    gx, gy = x, height - 1 - y  # window rows count down, GL rows count up (the book's "alto - y")
+    k = max(_frame_at(frames, gx, gy), 0)
+    f = frames[k]
+    world = unproject(gx + 0.5, gy + 0.5, depth, f.view, f.projection, f.viewport)
+    return Pick(i, item.name, item, (x, y), prim, inst, depth, world, k)
+
+
+# --- the pass -------------------------------------------------------------
+class _AllAttachments:
+    """A framebuffer whose ``color_mask`` takes one RGBA mask for every attachment.
+
+    :func:`~sintesis.gl.state.gl_state` sets a single 4-tuple, which moderngl
+    accepts only for a one-attachment framebuffer; the picking target has two.
+    """
+
+    def __init__(self, fbo: moderngl.Framebuffer):
+        self._fbo = fbo
+
+    @property
+    def color_mask(self):
+        return self._fbo.color_mask
+
+    @color_mask.setter
+    def color_mask(self, mask) -> None:
+        mask = tuple(mask)
+        if len(mask) == 4 and all(isinstance(m, bool) for m in mask):
+            mask = [mask] * len(self._fbo.color_attachments)
+        self._fbo.color_mask = mask
+
+    def __getattr__(self, name):
+        return getattr(self._fbo, name)
+
+    def __setattr__(self, name, value):
+        if name == "_fbo" or name == "color_mask":
+            object.__setattr__(self, name, value)
+        else:
+            setattr(self._fbo, name, value)
+
+
+class PickTarget:
+    """Listing 10.2's framebuffer: an RGB(A)8 ID colour, an integer primitive/instance buffer, depth."""
+
+    def __init__(self, ctx: moderngl.Context, width: int, height: int):
+        self.ctx, self.size = ctx, (int(width), int(height))
+        self.color = ctx.texture(self.size, 4, dtype="f1")
+        self.primitive = ctx.texture(self.size, 2, dtype="i4")
+        self.depth = ctx.depth_texture(self.size)
+        for t in (self.color, self.primitive, self.depth):
+            t.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self.framebuffer = ctx.framebuffer([self.color, self.primitive], self.depth)
+        self.fbo = _AllAttachments(self.framebuffer)
+
+    def clear(self) -> None:
+        self.framebuffer.use()
+        self.framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        # An integer attachment must be cleared with integers (glClear's float colour is undefined there).
+        glc.lib().glClearBufferiv(_GL_COLOR, 1, (ctypes.c_int * 4)(NO_PRIMITIVE, 0, 0, 0))
+
+    def read_pixel(self, gx: int, gy: int) -> tuple[int, int, int, float]:
+        vp = (gx, gy, 1, 1)
+        rgb = np.frombuffer(self.framebuffer.read(viewport=vp, components=4, attachment=0, alignment=1), np.uint8)
+        pi = np.frombuffer(self.framebuffer.read(viewport=vp, components=2, attachment=1, dtype="i4", alignment=1), np.int32)
+        d = np.frombuffer(self.framebuffer.read(viewport=vp, components=1, attachment=-1, dtype="f4", alignment=1), np.float32)
+        return int(decode_ids(rgb[:3])), int(pi[0]), int(pi[1]), float(d[0])
+
+    def read_all(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        w, h = self.size
+        rgb = np.frombuffer(self.framebuffer.read(components=4, attachment=0, alignment=1), np.uint8).reshape(h, w, 4)
+        pi = np.frombuffer(self.framebuffer.read(components=2, attachment=1, dtype="i4", alignment=1), np.int32).reshape(h, w, 2)
+        d = np.frombuffer(self.framebuffer.read(components=1, attachment=-1, dtype="f4", alignment=1), np.float32).reshape(h, w)
+        return decode_ids(rgb)[::-1].copy(), pi[::-1, :, 0].copy(), pi[::-1, :, 1].copy(), d[::-1].copy()
+
+    def release(self) -> None:
+        for o in (self.framebuffer, self.color, self.primitive, self.depth):
+            o.release()
+
+
+def draw_ids(renderer: Renderer, frame: Frame, item: DrawItem, object_id: int, instances: int = 1,
+             instance_step: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
+    """Draw one item into the picking target in its ID colour (a hook for techniques that draw instances)."""
+    if not 0 <= object_id <= MAX_ID:
+        raise ParameterError(f"picking ID {object_id} does not fit in 24 bits (at most {MAX_ID} objects)")
+    prog = renderer.shaders.get(PROGRAM)
+    renderer.draw_item(item, frame, program=prog, instances=instances, blend=None,
+                       uniforms={"object_id": int(object_id), "instance_step": tuple(float(v) for v in instance_step)})
+
+
+class Picker:
+    """Draws the picking pass of a scene with a renderer's programs and meshes, on demand.
+
+    The target is the renderer's size (the window's) and is released with
+    the renderer. :attr:`renders` counts the passes drawn, so a viewer can
+    show (and a test can check) that picking costs nothing until asked.
+    """
+
+    def __init__(self, renderer: Renderer):
+        self.renderer = renderer
+        self.renders = 0
+
+    @property
+    def target(self) -> PickTarget:
+        t = self.renderer.resources.get("picking.target")
+        if t is None or t.size != self.renderer.size:
+            if t is not None:
+                t.release()
+            t = self.renderer.resources["picking.target"] = PickTarget(self.renderer.ctx, *self.renderer.size)
+        return t
+
+    def draw(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
+             camera: Camera | None = None, scissor: tuple[int, int, int, int] | None = None) -> list[Frame]:
+        """Draw the ID pass (Listing 10.3); the same frames as the image: views, cameras, culling."""
+        r, ctx, target = self.renderer, self.renderer.ctx, self.target
+        frames = r.frames(scene, time, overrides, camera, target)
+        if frames and frames[0].items and max(it.id for it in frames[0].items) > MAX_ID:
+            raise ParameterError(f"the scene has more than {MAX_ID} objects: picking IDs are 24-bit colours")
+        gl = glc.lib()
+        gl.glDisable(_GL_DITHER)
+        gl.glDisable(_GL_FRAMEBUFFER_SRGB)
+        ctx.scissor = scissor
+        target.clear()
+        try:
+            for frame in frames:
+                fx, fy, fw, fh = frame.viewport
+                if scissor is not None:
+                    sx, sy, sw, sh = scissor
+                    if sx + sw <= fx or fx + fw <= sx or sy + sh <= fy or fy + fh <= sy:
+                        continue  # this view cannot touch the pixel asked for
+                    ctx.scissor = scissor
+                else:
+                    ctx.scissor = frame.viewport
+                for it in frame.items:
+                    # Unpickable objects still hide what is behind them: drawn as background.
+                    draw_ids(r, frame, it, it.id if it.node.pickable else BACKGROUND)
+        finally:
+            ctx.scissor = None
+            gl.glEnable(_GL_DITHER)
+        self.renders += 1
+        return frames
+
+    def pick(self, scene: Scene, x: float, y: float, time: float = 0.0,
+             overrides: Mapping[str, float] | None = None, camera: Camera | None = None) -> Pick | None:
+        """The object under window pixel (x, y) (origin top-left), or None for the background."""
+        w, h = self.renderer.size
+        x, y = _check_pixel(x, y, w, h)
+        gx, gy = x, h - 1 - y
+        frames = self.draw(scene, time, overrides, camera, scissor=(gx, gy, 1, 1))
+        i, prim, inst, depth = self.target.read_pixel(gx, gy)
+        if i == BACKGROUND or not frames:
+            return None
+        items = {it.id: it for it in frames[0].items}
+        if i not in items:
+            return None
+        return _make_pick(i, items[i], x, y, prim, inst, depth, frames, h)
+
+    def id_buffer(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
+                  camera: Camera | None = None) -> IdBuffer:
+        """The whole pass read back (for tests, figures and rectangle selection)."""
+        frames = self.draw(scene, time, overrides, camera)
+        ids, prim, inst, depth = self.target.read_all()
+        items = {it.id: it for it in frames[0].items} if frames else {}
+        return IdBuffer(ids, prim, inst, depth, frames, items)
+
+
+def picker_for(renderer: Renderer) -> Picker:
+    """The renderer's picker (one per renderer)."""
+    p = renderer.resources.get("picking.picker")
+    if p is None:
+        p = renderer.resources["picking.picker"] = Picker(renderer)
+    return p
+
+
+def pick(scene: Scene, x: float, y: float, width: int | None = None, height: int | None = None,
+         time: float = 0.0, overrides: Mapping[str, float] | None = None) -> Pick | None:
+    """Headless one-off pick at the scene's size (or the one given), as ``sintesis render`` would frame it."""
+    w, h = width or scene.size[0], height or scene.size[1]
+    _check_pixel(x, y, w, h)
+    with Renderer(w, h, samples=0) as r:
+        return Picker(r).pick(scene, x, y, time=time, overrides=overrides)
+
+
+def draw_selection(renderer: Renderer, frame: Frame, item: DrawItem, color=(1.0, 0.55, 0.0),
+                   alpha: float = 0.35) -> None:
+    """Highlight a selected object: a translucent tint where it is visible, then its edges on top."""
+    ctx = renderer.ctx
+    unlit = renderer.program_for("unlit")
+    rgba = (float(color[0]), float(color[1]), float(color[2]), float(alpha))
+    ctx.depth_func = "<="  # the tint lands exactly on the object's own depth
+    try:
+        renderer.draw_item(item, frame, program=unlit, uniforms={"color": rgba, "use_vertex_color": False},
+                           depth_write=False, blend="alpha")
+    finally:
+        ctx.depth_func = "<"
+    if item.mesh.mode in ("triangles", "triangle_strip", "triangle_fan"):
+        renderer.draw_item(item, frame, program=unlit, uniforms={"color": (*rgba[:3], 1.0), "use_vertex_color": False},
+                           depth_test=False, wireframe=True, cull=False)
