@@ -110,11 +110,17 @@ BAD = [
     ("[camera]\nnear = 10.0\nfar = 5.0\n", "near must be < far"),
     ("[[objects]]\nmesh = 'cube'\nmaterial = 'unobtainium'\n", "unknown material 'unobtainium'"),
     ("this is = not toml [", "not valid TOML"),
+    ("[[lights]]\ntype = 'point'\nattenuation = [1.0, -0.5, 0.0]\n", "lights[0].attenuation"),
+    ("[[lights]]\ntype = 'spot'\ncutoff = 95.0\n", "lights[0].cutoff: cutoff must be in [0, 90]"),
+    ("[[lights]]\ntype = 'laser'\n", "lights[0].type"),
+    ("[[objects]]\nmesh = 'quad'\ntexture = { file = 'img.rgb', width = 4, height = 4 }\n", "raw .rgb has 10 bytes"),
+    ("[[objects]]\nmesh = 'quad'\ntexture = { file = 'img.rgb', wrap = 'spiral' }\n", "objects[0].texture.wrap"),
 ]
 
 
 @pytest.mark.parametrize("text,message", BAD)
 def test_bad_scene_files_give_one_clear_line(tmp_path, text, message):
+    (tmp_path / "img.rgb").write_bytes(b"0123456789")
     p = write(tmp_path, text)
     with pytest.raises(SceneError) as info:
         load_scene(p)

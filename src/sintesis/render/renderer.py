@@ -28,6 +28,7 @@ from ..scene.scene import DrawItem, Scene, View
 from .lights import BLOCK_SIZE, MAX_LIGHTS, pack_lights
 
 LIGHTS_BINDING = 0
+MAX_TEXTURES = 4  # texture units one material may combine (common/texturing.glsl)
 _TRIANGLE_MODES = ("triangles", "triangle_strip", "triangle_fan")
 
 
@@ -53,7 +54,21 @@ PassFn = Callable[["Renderer", Frame], None]
 SCENE_PASSES: list[tuple[str, PassFn]] = []  # (extras key, pass), run before the opaque pass
 LATE_PASSES: list[tuple[str, PassFn]] = []  # (extras key, pass), run after the transparent pass
 # Scene section → module that registers its passes, imported the first time a scene has that section.
-PASS_MODULES: dict[str, str] = {}
+PASS_MODULES: dict[str, str] = {"particles": "sintesis.passes.particles"}
+# Material feature → "module:function(renderer, item, frame) -> (Program, uniforms) | None": a technique
+# that replaces an object's program when the draw names none (chapter 12's animated shaders, …).
+FEATURE_PROGRAMS: dict[str, str] = {"animate": "sintesis.animation.shading:program_for_item"}
+
+
+def _feature_program(renderer: "Renderer", item: DrawItem, frame: "Frame"):
+    import importlib
+    for key, spec in FEATURE_PROGRAMS.items():
+        if key in item.material.features:
+            mod, _, name = spec.partition(":")
+            got = getattr(importlib.import_module(mod), name)(renderer, item, frame)
+            if got is not None:
+                return got
+    return None
 
 
 def _load_pass_modules(extras: Mapping[str, Any]) -> None:
@@ -150,7 +165,7 @@ class Renderer:
         target = target or self.target
         env = scene.env(time, overrides)
         items = scene.collect(env=env)
-        views = [View(camera, fit=False)] if camera is not None else (scene.views or [View(scene.camera, fit=scene.fit)])
+        views = [View(camera, fit=False)] if camera is not None else (scene.views or [View(scene.camera_at(env), fit=scene.fit)])
         w, h = target.size
         frames = []
         for view in views:
@@ -169,7 +184,7 @@ class Renderer:
         frame.target.use()
         ctx.viewport = frame.viewport
         ctx.scissor = frame.viewport
-        self.lights_ubo.write(pack_lights(frame.scene.lights, frame.view))
+        self.lights_ubo.write(pack_lights(frame.scene.lights_at(frame.env), frame.view))
         if frame.scene.extras:
             _load_pass_modules(frame.scene.extras)
         for key, fn in SCENE_PASSES:
@@ -220,7 +235,9 @@ class Renderer:
         m = item.material
         shading = m.shading if item.mesh.mode in _TRIANGLE_MODES else "unlit"
         defines = {}
-        if m.textures and shading != "unlit":
+        if m.textures:
+            if len(m.textures) > MAX_TEXTURES:
+                raise ParameterError(f"{item.name}: {len(m.textures)} textures; at most {MAX_TEXTURES} per material")
             defines["TEXTURE_COUNT"] = len(m.textures)
         return self.program_for(shading, defines)
 
@@ -229,6 +246,11 @@ class Renderer:
                   mode: int | None = None, instances: int = 1, **state) -> None:
         """Draw one item with the frame's camera; ``state`` goes to :func:`gl_state`."""
         m = item.material
+        if program is None and item.material.features:
+            got = _feature_program(self, item, frame)
+            if got is not None:
+                program, extra = got
+                uniforms = {**extra, **(uniforms or {})}
         prog = program or self.material_program(item)
         model = item.model if model is None else model
         mv = frame.view @ model

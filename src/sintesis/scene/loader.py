@@ -39,7 +39,7 @@ def _loc(loc: Iterable[Any]) -> str:
         if isinstance(part, int):
             out += f"[{part}]"
         elif part in ("str", "float", "int", "bool", "list[float]", "MaterialSection", "TextureSection") or \
-                str(part).startswith(("list[", "dict[", "function-")):
+                str(part).startswith(("list[", "dict[", "function-", "literal[")) or "[" in str(part):
             continue  # pydantic's union-branch labels say nothing to a user
         else:
             out += f".{part}" if out else str(part)
@@ -47,7 +47,8 @@ def _loc(loc: Iterable[Any]) -> str:
 
 
 def format_validation(err: ValidationError, file: Path | str) -> str:
-    e = err.errors()[0]
+    # With unions pydantic reports one error per branch; the deepest one says the most.
+    e = max(err.errors(), key=lambda x: len([p for p in x["loc"] if _loc([p]) != "(top level)"]))
     msg = e["msg"].removeprefix("Value error, ")
     if e["type"] == "extra_forbidden":
         msg = "unknown key"
@@ -246,9 +247,13 @@ class _Builder:
         lights = []
         for i, l in enumerate(d.lights):
             self.where = f"lights[{i}]: "
-            lights.append(Light(type=l.type, position=tuple(l.position), direction=tuple(l.direction),
+            # Expression components (animated lights, chapter 12) are kept and evaluated per frame.
+            expr = {k: list(getattr(l, k)) for k in ("position", "direction")
+                    if any(isinstance(x, str) for x in getattr(l, k))}
+            fixed = {k: tuple(1.0 if isinstance(x, str) else x for x in getattr(l, k)) for k in ("position", "direction")}
+            lights.append(Light(type=l.type, position=fixed["position"], direction=fixed["direction"],
                                 La=tuple(l.La), Ld=tuple(l.Ld), Ls=tuple(l.Ls), attenuation=tuple(l.attenuation),
-                                cutoff=l.cutoff, exponent=l.exponent, name=l.name))
+                                cutoff=l.cutoff, exponent=l.exponent, name=l.name, expressions=expr))
         nodes = [self.node(o, f"objects[{i}]") for i, o in enumerate(d.objects)]
         scene = Scene(nodes=nodes, camera=camera, lights=lights, background=tuple(d.render.background[:3]),
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
@@ -259,6 +264,9 @@ class _Builder:
         self.where = ""
         try:
             scene.collect(0.0)
+            env0 = scene.env(0.0)
+            scene.lights_at(env0)
+            scene.camera_at(env0)
         except SceneError as exc:
             raise SceneError(f"{self.path}: {exc}") from None
         return scene
@@ -293,7 +301,7 @@ class _Builder:
                 changes["ka"] = tuple(0.2 * c for c in section.color)
         if o.shading is not None:
             changes["shading"] = o.shading
-        if o.alpha is not None:
+        if o.alpha is not None and not isinstance(o.alpha, str):  # an expression goes to animate.alpha below
             changes["alpha"] = o.alpha
         changes.update(blend=o.blend, double_sided=o.double_sided, vertex_colors=o.vertex_colors)
         if o.wireframe is not False:
@@ -307,6 +315,7 @@ class _Builder:
                 if not spec["path"].is_file():
                     raise SceneError(f"{self.path}: {self.where}texture: no such image file {spec['file']!r}")
                 spec["unit"] = k if spec.get("unit") is None else spec["unit"]
+                spec["texture"] = self.texture(spec)  # read now: a bad image fails at load, not mid-render
                 bound.append(spec)
             changes["textures"] = bound
         features = dict(base.features)
@@ -315,9 +324,23 @@ class _Builder:
         for k in OBJECT_FEATURES:
             if getattr(o, k, None) is not None:
                 features[k] = getattr(o, k)
+        if isinstance(o.alpha, str):  # alpha = "expression": a fade (chapter 12), same as animate.alpha
+            from ..animation.sections import AnimateSection
+            anim = features.get("animate") or AnimateSection()
+            features["animate"] = anim if anim.alpha is not None else anim.model_copy(update={"alpha": o.alpha})
         if features:
             changes["features"] = features
         return base.with_(**changes)
+
+    def texture(self, spec: dict):
+        from ..textures import load_texture
+        wrap = spec.get("wrap", "repeat")
+        ws, wt = (wrap, wrap) if isinstance(wrap, str) else tuple(wrap)
+        key = ("texture", str(spec["path"]), ws, wt, spec.get("filter"), spec.get("width"), spec.get("height"))
+        if key not in self.meshes:
+            self.meshes[key] = load_texture(spec["path"], width=spec.get("width"), height=spec.get("height"),
+                                            wrap_s=ws, wrap_t=wt, filter=spec.get("filter", "mipmap"))
+        return self.meshes[key]
 
     def mesh(self, spec: Any) -> Mesh | None:
         if spec is None:

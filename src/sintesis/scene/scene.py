@@ -21,6 +21,20 @@ from .light import Light
 from .material import Material
 from .node import Node
 
+# Technique hooks for values that change with time (chapter 12), imported only when a scene uses them.
+# Scene section → "module:function(section, env) -> {name: value}": more names for expressions (keyframes, paths).
+ENV_HOOKS: dict[str, str] = {"animation": "sintesis.animation.timeline:env_values"}
+# Scene section → "module:function(section, env, camera) -> Camera": the camera of a frame (camera paths).
+CAMERA_HOOKS: dict[str, str] = {"animation": "sintesis.animation.timeline:camera_at"}
+# Material feature → "module:function(material, env) -> Material": expression-valued material fields.
+MATERIAL_HOOKS: dict[str, str] = {"animate": "sintesis.animation.shading:material_at"}
+
+
+def _hook(spec: str):
+    import importlib
+    mod, _, name = spec.partition(":")
+    return getattr(importlib.import_module(mod), name)
+
 
 @dataclass
 class Param:
@@ -87,7 +101,22 @@ class Scene:
                 raise SceneError(f"unknown parameter {k!r} (parameters: {', '.join(sorted(self.params)) or 'none'})")
             env[k] = float(v)
         env["time"] = float(time)
+        for key, spec in ENV_HOOKS.items():
+            if key in self.extras:
+                env.update(_hook(spec)(self.extras[key], env))
         return env
+
+    def camera_at(self, env: Mapping[str, float]) -> Camera:
+        """The scene's camera for the values in ``env`` (moved by a camera path, if any)."""
+        cam = self.camera
+        for key, spec in CAMERA_HOOKS.items():
+            if key in self.extras:
+                cam = _hook(spec)(self.extras[key], env, cam)
+        return cam
+
+    def lights_at(self, env: Mapping[str, float]) -> list[Light]:
+        """The lights with their expression-valued positions and directions evaluated in ``env``."""
+        return [l.at(env) for l in self.lights]
 
     def set_param(self, name: str, v: float) -> float:
         if name not in self.params:
@@ -125,7 +154,11 @@ class Scene:
             if not node.is_visible(env):
                 return
             if node.mesh is not None:
-                items.append(DrawItem(path, node.mesh, world.astype(np.float32), node.material, node, ident))
+                mat = node.material
+                for key, spec in MATERIAL_HOOKS.items():
+                    if key in mat.features:
+                        mat = _hook(spec)(mat, env)
+                items.append(DrawItem(path, node.mesh, world.astype(np.float32), mat, node, ident))
             for c in node.children:
                 visit(c, world, path)
 

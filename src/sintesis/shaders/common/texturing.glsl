@@ -19,12 +19,20 @@ vec2 texcoord_transform(vec2 uv, vec3 p) {
     return uv;
 }
 
+// GLSL 3.30 indexes sampler arrays with constants only, so the units are spelled out (up to 4).
 vec3 texture_color(vec2 uv) {
     vec3 c = vec3(1.0);
-#ifdef TEXTURE_COUNT
-    for (int i = 0; i < TEXTURE_COUNT; ++i) {
-        c *= texture(textures[i], uv * texture_scale[i]).rgb;
-    }
+#if defined(TEXTURE_COUNT) && TEXTURE_COUNT > 0
+    c *= texture(textures[0], uv * texture_scale[0]).rgb;
+#endif
+#if defined(TEXTURE_COUNT) && TEXTURE_COUNT > 1
+    c *= texture(textures[1], uv * texture_scale[1]).rgb;
+#endif
+#if defined(TEXTURE_COUNT) && TEXTURE_COUNT > 2
+    c *= texture(textures[2], uv * texture_scale[2]).rgb;
+#endif
+#if defined(TEXTURE_COUNT) && TEXTURE_COUNT > 3
+    c *= texture(textures[3], uv * texture_scale[3]).rgb;
 #endif
     return c;
 }

@@ -1,7 +1,11 @@
 // Chapters 1–4: transform the vertex (Listing 1.2 plus the model-view-projection
-// of chapter 4) and pass a flat or per-vertex colour through (Exercise 2.3).
+// of chapter 4) and pass a flat or per-vertex colour through (Exercise 2.3);
+// textures, when the material has them, multiply the colour (chapter 6).
+#include "common/texturing.glsl"
+
 in vec3 in_position;
 in vec4 in_color;
+in vec2 in_texcoord;
 
 uniform mat4 model;
 uniform mat4 view;
@@ -11,9 +15,11 @@ uniform bool use_vertex_color;
 uniform float point_size;
 
 out vec4 v_color;
+out vec2 v_texcoord;
 
 void main() {
     v_color = use_vertex_color ? vec4(in_color.rgb, in_color.a * color.a) : color;
+    v_texcoord = texcoord_transform(in_texcoord, in_position);
     gl_PointSize = point_size;
     gl_Position = projection * view * model * vec4(in_position, 1.0);
 }
