@@ -71,6 +71,7 @@ def test_exercise_2_1_obj_cube_loads():
     assert rep["closed"] and rep["consistent"]
 
 
+@pytest.mark.skipif(not (SHARED_DATA / "bunny.obj").is_file(), reason="../shared/data/bunny.obj is not beside the checkout")
 def test_bunny_is_open_with_holes():
     m = load_mesh(SHARED_DATA / "bunny.obj")
     assert (m.vertex_count, m.triangle_count) == (34834, 69451)

@@ -31,7 +31,7 @@ class GpuMesh:
         self.components = {k: v.shape[1] for k, v in mesh.attributes.items()}
         self.index = ctx.buffer(mesh.indices.tobytes()) if mesh.indices is not None else None
         self.count = len(mesh.indices) if mesh.indices is not None else mesh.vertex_count
-        self.vaos: dict[int, moderngl.VertexArray] = {}
+        self.vaos: dict = {}
 
     def vao(self, program: Program) -> moderngl.VertexArray:
         key = id(program.gl)
@@ -51,6 +51,33 @@ class GpuMesh:
             v = self.ctx.vertex_array(program.gl, content, self.index, index_element_size=4)
             self.vaos[key] = v
         return v
+
+    def vao_instanced(self, program: Program, instance_buffer: moderngl.Buffer) -> moderngl.VertexArray:
+        """A vertex array with per-instance model (mat4) and normal (mat3) matrices from one buffer."""
+        key = (id(program.gl), id(instance_buffer))
+        v = self.vaos.get(key)
+        if v is None:
+            content = [(self.buffers[a.removeprefix("in_")], f"{self.components[a.removeprefix('in_')]}f", a)
+                       for a in program.attributes
+                       if a.removeprefix("in_") in self.buffers]
+            active = set(program.attributes)
+            fmt = ("16f" if "in_instance_model" in active else "16x4") + " " + \
+                  ("9f" if "in_instance_normal" in active else "9x4") + "/i"
+            names = [n for n in ("in_instance_model", "in_instance_normal") if n in active]
+            content.append((instance_buffer, fmt, *names))
+            v = self.ctx.vertex_array(program.gl, content, self.index, index_element_size=4)
+            self.vaos[key] = v
+        return v
+
+    def render_instanced(self, program: Program, instance_buffer: moderngl.Buffer, instances: int,
+                         mode: int | None = None) -> None:
+        from .state import primitive_restart
+        if self.restart:
+            primitive_restart(True)
+        self.vao_instanced(program, instance_buffer).render(mode if mode is not None else self.mode,
+                                                           vertices=self.count, instances=instances)
+        if self.restart:
+            primitive_restart(False)
 
     def render(self, program: Program, mode: int | None = None, instances: int = 1) -> None:
         from .state import primitive_restart

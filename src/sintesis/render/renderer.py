@@ -193,9 +193,8 @@ class Renderer:
         opaque = [it for it in frame.items if not it.material.transparent]
         transparent = [it for it in frame.items if it.material.transparent]
         depth = frame.scene.depth_test
-        for it in opaque:
-            self.draw_item(it, frame, depth_test=depth,
-                           polygon_offset=(1.0, 1.0) if it.material.wireframe is not None else None)
+        # Objects that share a mesh and a material are drawn together, instanced.
+        self.draw_batched(opaque, frame, depth_test=depth)
         # Listing 7.1: transparent objects after the opaque ones, back to front, depth writes off.
         for it in self.back_to_front(transparent, frame.view):
             self.draw_item(it, frame, depth_test=depth, depth_write=False, blend=it.material.blend)
@@ -206,6 +205,14 @@ class Renderer:
             if it.material.wireframe is not None and it.mesh.mode in _TRIANGLE_MODES:
                 self.draw_item(it, frame, program=self.program_for("unlit"), color=it.material.wireframe,
                                depth_test=depth, wireframe=True)
+
+    def draw_batched(self, items: list[DrawItem], frame: Frame, pre: np.ndarray | None = None, **state) -> None:
+        """Draw many items: one instanced draw per (mesh, material, winding) group, single draws for the rest.
+
+        ``pre`` multiplies every model matrix on the left (a mirror's reflection, a shadow's projection).
+        """
+        from .batching import draw_batched
+        draw_batched(self, items, frame, pre, **state)
 
     @staticmethod
     def back_to_front(items: list[DrawItem], view: np.ndarray) -> list[DrawItem]:
@@ -231,33 +238,45 @@ class Renderer:
         prog.bind_block("Lights", LIGHTS_BINDING)
         return prog
 
-    def material_program(self, item: DrawItem) -> Program:
+    def material_program(self, item: DrawItem, defines: Mapping[str, Any] | None = None) -> Program:
         m = item.material
         shading = m.shading if item.mesh.mode in _TRIANGLE_MODES else "unlit"
-        defines = {}
+        d = dict(defines or {})
         if m.textures:
             if len(m.textures) > MAX_TEXTURES:
                 raise ParameterError(f"{item.name}: {len(m.textures)} textures; at most {MAX_TEXTURES} per material")
-            defines["TEXTURE_COUNT"] = len(m.textures)
-        return self.program_for(shading, defines)
+            d["TEXTURE_COUNT"] = len(m.textures)
+        return self.program_for(shading, d)
 
     def draw_item(self, item: DrawItem, frame: Frame, program: Program | None = None,
                   model: np.ndarray | None = None, color=None, uniforms: Mapping[str, Any] | None = None,
                   mode: int | None = None, instances: int = 1, **state) -> None:
         """Draw one item with the frame's camera; ``state`` goes to :func:`gl_state`."""
-        m = item.material
         if program is None and item.material.features:
-            got = _feature_program(self, item, frame)
+            got = _feature_program(self, item, frame)  # a technique's own program (FEATURE_PROGRAMS)
             if got is not None:
                 program, extra = got
                 uniforms = {**extra, **(uniforms or {})}
         prog = program or self.material_program(item)
         model = item.model if model is None else model
-        mv = frame.view @ model
         prog.set_if_present("model", model)
+        prog.set_if_present("normal_matrix", T.normal_matrix(frame.view @ model))
+        self.set_material_uniforms(prog, item, frame, color)
+        for k, v in (uniforms or {}).items():
+            prog[k] = v
+        state.setdefault("cull", not item.material.double_sided and item.mesh.mode in _TRIANGLE_MODES)
+        # A mirroring model matrix turns CCW faces CW (Exercise 3.1): flip what counts as front.
+        state.setdefault("front_face", "cw" if np.linalg.det(model[:3, :3]) < 0 else "ccw")
+        gpu = self.meshes.get(item.mesh)
+        with gl_state(self.ctx, framebuffer=frame.target.fbo, **state):
+            self.ctx.viewport = frame.viewport
+            gpu.render(prog, mode=mode, instances=instances)
+
+    def set_material_uniforms(self, prog: Program, item: DrawItem, frame: Frame, color=None) -> None:
+        """The uniforms every material program may use: camera, colour, Phong terms, textures."""
+        m = item.material
         prog.set_if_present("view", frame.view)
         prog.set_if_present("projection", frame.projection)
-        prog.set_if_present("normal_matrix", T.normal_matrix(mv))
         c = m.color if color is None else color
         prog.set_if_present("color", (*c[:3], m.alpha))
         prog.set_if_present("alpha", m.alpha)
@@ -276,15 +295,6 @@ class Renderer:
             self._bind_textures(prog, m)
         prog.set_if_present("texcoord_mode", {"planar": 1, "spherical": 2, "cylindrical": 3}.get(
             m.features.get("texcoords", "mesh"), 0))
-        for k, v in (uniforms or {}).items():
-            prog[k] = v
-        state.setdefault("cull", not m.double_sided and item.mesh.mode in _TRIANGLE_MODES)
-        # A mirroring model matrix turns CCW faces CW (Exercise 3.1): flip what counts as front.
-        state.setdefault("front_face", "cw" if np.linalg.det(model[:3, :3]) < 0 else "ccw")
-        gpu = self.meshes.get(item.mesh)
-        with gl_state(self.ctx, framebuffer=frame.target.fbo, **state):
-            self.ctx.viewport = frame.viewport
-            gpu.render(prog, mode=mode, instances=instances)
 
     def _bind_textures(self, prog: Program, m) -> None:
         from .textures import bind_material_textures  # chapter 6

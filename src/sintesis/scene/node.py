@@ -21,6 +21,8 @@ from .expressions import value
 from .material import Material
 
 OPS = ("translate", "rotate", "rotate_x", "rotate_y", "rotate_z", "scale", "matrix")
+IDENTITY = np.eye(4, dtype=np.float32)
+IDENTITY.flags.writeable = False
 
 
 def _args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
@@ -51,6 +53,14 @@ def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
     raise SceneError(f"{op}: expected {expected[op]}, got {args!r}")
 
 
+def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
+    for _, args in ops:
+        seq = args if isinstance(args, (list, tuple)) else [args]
+        if any(isinstance(a, str) for a in seq):
+            return True
+    return False
+
+
 def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.ndarray:
     m = np.eye(4, dtype=np.float64)
     for op, args in ops:
@@ -70,14 +80,29 @@ class Node:
     visible: Any = True  # a bool or an expression
     pickable: bool = True
     features: dict[str, Any] = field(default_factory=dict)  # per-object technique options
+    _static: tuple | None = field(default=None, repr=False, compare=False)
 
     def local_matrix(self, env: Mapping[str, float] | None = None) -> np.ndarray:
+        """The transform relative to the parent at these parameter values.
+
+        A transform with no expressions is computed once and reused until
+        ``transform`` is assigned another value (in-place edits of a matrix
+        array are not seen: assign a new array).
+        """
         t = self.transform
         if t is None:
-            return np.eye(4, dtype=np.float32)
+            return IDENTITY
+        cached = self._static
+        if cached is not None and cached[0] is t:
+            return cached[1]
         if isinstance(t, np.ndarray):
-            return t.astype(np.float32)
-        return ops_matrix(t, env or {})
+            m = np.asarray(t, dtype=np.float32)
+            self._static = (t, m)
+            return m
+        m = ops_matrix(t, env or {})
+        if not _has_expression(t):
+            self._static = (t, m)
+        return m
 
     def is_visible(self, env: Mapping[str, float]) -> bool:
         return bool(value(self.visible, env)) if isinstance(self.visible, str) else bool(self.visible)

@@ -3,15 +3,15 @@
 #include "common/phong.glsl"
 #include "common/texturing.glsl"
 
+#include "common/instancing.glsl"
+
 in vec3 in_position;
 in vec3 in_normal;
 in vec4 in_color;
 in vec2 in_texcoord;
 
-uniform mat4 model;
 uniform mat4 view;
 uniform mat4 projection;
-uniform mat3 normal_matrix;  // of view·model (Listing 3.1)
 uniform bool use_vertex_color;
 
 #ifdef FLAT
@@ -22,8 +22,8 @@ out vec3 v_color;
 out vec2 v_texcoord;
 
 void main() {
-    vec4 P = view * model * vec4(in_position, 1.0);
-    vec3 N = normalize(normal_matrix * in_normal);
+    vec4 P = view * MODEL * vec4(in_position, 1.0);
+    vec3 N = normalize(NORMAL_MATRIX * in_normal);
     vec3 V = view_vector(P.xyz);
     vec3 kd = use_vertex_color ? in_color.rgb : material.kd;
     v_color = phong(N, V, P.xyz, kd);

@@ -3,11 +3,12 @@
 // textures, when the material has them, multiply the colour (chapter 6).
 #include "common/texturing.glsl"
 
+#include "common/instancing.glsl"
+
 in vec3 in_position;
 in vec4 in_color;
 in vec2 in_texcoord;
 
-uniform mat4 model;
 uniform mat4 view;
 uniform mat4 projection;
 uniform vec4 color;
@@ -21,5 +22,5 @@ void main() {
     v_color = use_vertex_color ? vec4(in_color.rgb, in_color.a * color.a) : color;
     v_texcoord = texcoord_transform(in_texcoord, in_position);
     gl_PointSize = point_size;
-    gl_Position = projection * view * model * vec4(in_position, 1.0);
+    gl_Position = projection * view * MODEL * vec4(in_position, 1.0);
 }

@@ -1,0 +1,107 @@
+"""Drawing many objects fast: one instanced draw per group that shares a mesh and a material.
+
+A scene of 2,000 cubes written as 2,000 objects is 2,000 draws for the book's
+method; here objects whose mesh, material and winding (the sign of the model
+matrix's determinant) are the same become one ``glDrawElementsInstanced``
+call, with each object's model matrix and normal matrix as per-instance
+attributes (``common/instancing.glsl``). Nothing the scene file says changes,
+and each object keeps its own picking ID (picking draws one by one).
+Per-frame work is numpy over all objects at once: no Python per vertex and
+only a few numpy calls per group.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from typing import Any
+
+import numpy as np
+
+from ..scene.scene import DrawItem
+
+MIN_INSTANCES = 3  # below this, single draws are as cheap
+_TRIANGLES = ("triangles", "triangle_strip", "triangle_fan")
+
+
+def material_key(m) -> tuple:
+    """What makes two materials draw identically (materials are rebuilt per object by the loader)."""
+    return (m.shading, m.color, m.ka, m.kd, m.ks, m.shininess, m.alpha, m.blend, m.double_sided,
+            m.vertex_colors, m.wireframe, tuple(id(t.get("texture", t)) if isinstance(t, dict) else id(t)
+                                                 for t in m.textures),
+            repr(sorted(m.features.items())))
+
+
+def normal_matrices(mv: np.ndarray) -> np.ndarray:
+    """Transpose of the adjugate of each upper 3×3 (Listing 3.1), sign of det removed: (N, 3, 3)."""
+    a = mv[:, :3, :3].astype(np.float64)
+    cof = np.stack([np.cross(a[:, 1], a[:, 2]), np.cross(a[:, 2], a[:, 0]), np.cross(a[:, 0], a[:, 1])], axis=1)
+    det = np.einsum("ij,ij->i", a[:, 0], cof[:, 0])
+    cof[det < 0] *= -1.0
+    return cof
+
+
+def draw_batched(renderer, items: list[DrawItem], frame, pre: np.ndarray | None = None, **state) -> None:
+    if not items:
+        return
+    models = np.stack([it.model for it in items]).astype(np.float64)
+    if pre is not None:
+        models = np.asarray(pre, dtype=np.float64) @ models
+    dets = np.linalg.det(models[:, :3, :3])
+    groups: dict[tuple, list[int]] = defaultdict(list)
+    keys: dict[int, tuple] = {}
+    for i, it in enumerate(items):
+        mk = keys.get(id(it.material))
+        if mk is None:
+            mk = keys[id(it.material)] = material_key(it.material)
+        groups[(id(it.mesh), mk, bool(dets[i] < 0))].append(i)
+    for (_, _, mirrored), idx in groups.items():
+        first = items[idx[0]]
+        extra: dict[str, Any] = dict(state)
+        if first.material.wireframe is not None:
+            extra.setdefault("polygon_offset", (1.0, 1.0))  # the overlay's lines win the depth test
+        if len(idx) < MIN_INSTANCES:
+            for i in idx:
+                renderer.draw_item(items[i], frame, model=models[i].astype(np.float32), **extra)
+            continue
+        _draw_instanced(renderer, first, models[idx], frame, mirrored, extra)
+
+
+def _draw_instanced(renderer, item: DrawItem, models: np.ndarray, frame, mirrored: bool, state: dict) -> None:
+    from ..gl.state import gl_state
+    prog = renderer.material_program(item, {"INSTANCED": True})
+    n = len(models)
+    mv = np.asarray(frame.view, dtype=np.float64) @ models
+    data = np.empty((n, 25), dtype=np.float32)
+    data[:, :16] = models.transpose(0, 2, 1).reshape(n, 16)        # column-major for GL
+    data[:, 16:] = normal_matrices(mv).transpose(0, 2, 1).reshape(n, 9)
+    gpu = renderer.meshes.get(item.mesh)
+    buf = _instance_buffer(renderer, id(item.mesh), prog, data.nbytes)
+    buf.write(data.tobytes())
+    renderer.set_material_uniforms(prog, item, frame)
+    state.setdefault("cull", not item.material.double_sided and item.mesh.mode in _TRIANGLES)
+    state.setdefault("front_face", "cw" if mirrored else "ccw")
+    with gl_state(renderer.ctx, framebuffer=frame.target.fbo, **state):
+        renderer.ctx.viewport = frame.viewport
+        gpu.render_instanced(prog, buf, n)
+
+
+class _Buffers(dict):
+    def release(self) -> None:
+        for b in self.values():
+            b.release()
+        self.clear()
+
+
+def _instance_buffer(renderer, mesh_key: int, prog, nbytes: int):
+    """A per-(mesh, program) instance buffer, grown (orphaned) when a frame needs more."""
+    pool = renderer.resources.get("instances")
+    if pool is None:
+        pool = renderer.resources["instances"] = _Buffers()
+    key = (mesh_key, id(prog.gl))
+    buf = pool.get(key)
+    if buf is None or buf.size < nbytes:
+        if buf is None:
+            buf = pool[key] = renderer.ctx.buffer(reserve=max(nbytes, 25 * 4 * 64), dynamic=True)
+        else:
+            buf.orphan(max(nbytes, buf.size * 2))
+    return buf
