@@ -34,11 +34,13 @@ test: $(STAMP) system
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
 
+# The full fuzz campaign: 10,000 generated or mutated inputs per loader (the normal suite runs a fixed sample).
 fuzz: $(STAMP)
-	$(PY) -m pytest -q -m slow tests -k fuzz
+	SINTESIS_FUZZ_EXAMPLES=$${SINTESIS_FUZZ_EXAMPLES:-10000} $(PY) -m pytest -q -m slow tests/fuzz
 
+# The full leak soak: 10,000 frames and 1,000 scenes in one process (the normal suite runs a reduced one).
 soak: $(STAMP)
-	$(PY) -m pytest -q -m slow tests -k soak
+	$(PY) -m pytest -q -m slow tests/gl/test_soak.py
 
 clean:
 	rm -rf $(VENV) out .cache build dist *.egg-info src/*.egg-info

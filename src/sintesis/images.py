@@ -8,13 +8,14 @@ GL layer flips once, at upload and readback. Writes are atomic.
 from __future__ import annotations
 
 from pathlib import Path
+from struct import error as struct_error
 
 import numpy as np
 
 from ._atomic import atomic_path
 from .errors import ImageError
+from .limits import limit
 
-MAX_PIXELS = 16384 * 16384
 
 
 def read_image(path: str | Path, width: int | None = None, height: int | None = None,
@@ -31,12 +32,15 @@ def read_image(path: str | Path, width: int | None = None, height: int | None = 
         if width is None or height is None:
             raise ImageError(f"{p}: a raw .rgb file needs its width and height")
         data = p.read_bytes()
+        if width * height > limit("IMAGE_PIXELS"):
+            raise ImageError(f"{p}: {width}×{height} is over the image limit of {limit('IMAGE_PIXELS')} pixels "
+                             f"(SINTESIS_MAX_IMAGE_PIXELS)")
         if len(data) != width * height * 3:
             raise ImageError(f"{p}: raw .rgb has {len(data)} bytes, expected {width}×{height}×3 = {width * height * 3}")
         a = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3)
     else:
         from PIL import Image, UnidentifiedImageError
-        Image.MAX_IMAGE_PIXELS = MAX_PIXELS
+        Image.MAX_IMAGE_PIXELS = limit("IMAGE_PIXELS")
         try:
             with Image.open(p) as im:
                 im.load()
@@ -47,7 +51,8 @@ def read_image(path: str | Path, width: int | None = None, height: int | None = 
                 else:
                     mode = "RGB"
                 a = np.asarray(im.convert(mode))
-        except (UnidentifiedImageError, OSError, ValueError, Image.DecompressionBombError) as exc:
+        except (UnidentifiedImageError, OSError, ValueError, SyntaxError, EOFError, Image.DecompressionBombError,
+                struct_error) as exc:  # Pillow reports damaged files in all of these
             raise ImageError(f"{p}: not a readable image ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})") from None
     if a.ndim == 2:
         a = a[:, :, None]

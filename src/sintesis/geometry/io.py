@@ -8,8 +8,8 @@ import numpy as np
 
 from .mesh import Mesh
 from ..errors import MeshError
+from ..limits import limit
 
-MAX_VERTICES = 20_000_000
 
 
 def load_mesh(path: str | Path) -> Mesh:
@@ -17,6 +17,9 @@ def load_mesh(path: str | Path) -> Mesh:
     p = Path(path)
     if not p.is_file():
         raise MeshError(f"{p}: no such mesh file")
+    if p.stat().st_size > limit("MESH_FILE_BYTES"):
+        raise MeshError(f"{p}: {p.stat().st_size} bytes is over the mesh file limit of {limit('MESH_FILE_BYTES')} "
+                        f"(SINTESIS_MAX_MESH_FILE_BYTES)")
     try:
         import trimesh
         loaded = trimesh.load(p, force="mesh", process=False, maintain_order=True)
@@ -27,8 +30,9 @@ def load_mesh(path: str | Path) -> Mesh:
     faces = getattr(loaded, "faces", None)
     if verts is None or faces is None or len(verts) == 0 or len(faces) == 0:
         raise MeshError(f"{p}: the file has no triangles")
-    if len(verts) > MAX_VERTICES:
-        raise MeshError(f"{p}: {len(verts)} vertices is over the limit of {MAX_VERTICES}")
+    if len(verts) > limit("MESH_VERTICES"):
+        raise MeshError(f"{p}: {len(verts)} vertices is over the limit of {limit('MESH_VERTICES')} "
+                        f"(SINTESIS_MAX_MESH_VERTICES)")
     attrs = {"position": np.asarray(verts, dtype=np.float32)}
     # trimesh keeps normals read from the file (OBJ "vn") in its cache; it never invents them here.
     vn = _obj_normals(p) if p.suffix.lower() == ".obj" else None

@@ -12,6 +12,7 @@ import numpy as np
 
 from .mesh import Mesh
 from ..errors import MeshError
+from ..limits import limit
 
 
 def cube(size: float = 1.0) -> Mesh:
@@ -35,11 +36,14 @@ def cube(size: float = 1.0) -> Mesh:
 
 
 def _check(name: str, **counts: int) -> None:
+    total = 1
     for k, (v, lo) in counts.items():
-        if not isinstance(v, (int, np.integer)) or v < lo:
+        if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < lo:
             raise MeshError(f"{name}: {k} must be an integer ≥ {lo}, got {v!r}")
-        if v > 4096:
-            raise MeshError(f"{name}: {k} = {v} is over the limit of 4096")
+        total *= int(v) + 1
+    if total > limit("PRIMITIVE_VERTICES"):
+        raise MeshError(f"{name}: {' × '.join(f'{k}={v}' for k, (v, _) in counts.items())} makes {total} vertices, "
+                        f"over the limit of {limit('PRIMITIVE_VERTICES')} (SINTESIS_MAX_PRIMITIVE_VERTICES)")
 
 
 def _grid_indices(rows: int, cols: int) -> np.ndarray:
@@ -127,8 +131,7 @@ def plane(size: float | tuple[float, float] = 1.0, divisions: int | tuple[int, i
     """Square grid on XZ facing +Y, centred at the origin (a receiver, a mirror, a floor)."""
     sx, sz = (size, size) if np.isscalar(size) else size
     nx, nz = (divisions, divisions) if np.isscalar(divisions) else divisions
-    _check("plane", divisions=(int(nx), 1))
-    _check("plane", divisions=(int(nz), 1))
+    _check("plane", divisions_x=(nx, 1), divisions_z=(nz, 1))
     v, u = np.meshgrid(np.linspace(0, 1, int(nz) + 1), np.linspace(0, 1, int(nx) + 1), indexing="ij")
     pos = np.stack([(u - 0.5) * sx, np.zeros_like(u), (0.5 - v) * sz], -1).reshape(-1, 3)
     nor = np.tile([0.0, 1.0, 0.0], (len(pos), 1))

@@ -103,3 +103,22 @@ def info(ctx: moderngl.Context | None = None) -> dict:
 
 def is_llvmpipe(ctx: moderngl.Context | None = None) -> bool:
     return "llvmpipe" in (ctx or get_context()).info["GL_RENDERER"]
+
+
+_KINDS = ("Buffer", "Texture", "Framebuffer", "Renderbuffer", "VertexArray", "Program", "Shader", "Query", "Sampler")
+
+
+def count_objects(max_name: int = 4096) -> dict[str, int]:
+    """How many GL objects of each kind exist now (glIs* over names 1..max_name).
+
+    GL hands out the lowest free names, so objects that were released free
+    their names and a leak shows as a growing count. For leak tests.
+    """
+    from . import _glcalls
+    gl = _glcalls.lib()
+    get_context()
+    counts = {}
+    for kind in _KINDS:
+        fn = getattr(gl, f"glIs{kind}")
+        counts[kind] = sum(1 for n in range(1, max_name + 1) if fn(n))
+    return counts

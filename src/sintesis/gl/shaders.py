@@ -223,6 +223,9 @@ class ShaderLibrary:
         return compile_sources(self.ctx, sources, name, varyings)
 
     def release(self) -> None:
+        # A program still in use is only flagged for deletion; unbind it so it really goes.
+        from . import _glcalls
+        _glcalls.lib().glUseProgram(0)
         for p in self._cache.values():
             p.release()
         self._cache.clear()

@@ -18,6 +18,7 @@ import numpy as np
 from . import _glcalls as glc
 from .state import clear_stencil
 from ..errors import ContextError, ParameterError
+from ..limits import limit
 
 
 _DEFAULT_FBO: dict[int, moderngl.Framebuffer] = {}
@@ -38,29 +39,40 @@ class RenderTarget:
                  dtype: str = "f1"):
         if width < 1 or height < 1:
             raise ParameterError(f"render target size must be positive, got {width}x{height}")
-        limit = min(ctx.info["GL_MAX_TEXTURE_SIZE"], *ctx.info["GL_MAX_VIEWPORT_DIMS"])
-        if width > limit or height > limit:
-            raise ParameterError(f"render target {width}x{height} exceeds this GL's limit of {limit} pixels a side")
+        side = min(ctx.info["GL_MAX_TEXTURE_SIZE"], *ctx.info["GL_MAX_VIEWPORT_DIMS"])
+        if width > side or height > side:
+            raise ParameterError(f"render target {width}x{height} exceeds this GL's limit of {side} pixels a side")
+        if width * height > limit("RENDER_PIXELS"):
+            raise ParameterError(f"render target {width}x{height} is over the limit of {limit('RENDER_PIXELS')} "
+                                 f"pixels (SINTESIS_MAX_RENDER_PIXELS)")
         max_samples = ctx.info["GL_MAX_SAMPLES"]
         if samples < 0:
             raise ParameterError(f"samples must be ≥ 0, got {samples}")
         self.requested_samples = samples
         self.samples = min(samples, max_samples) if samples > 1 else 0
         self.ctx, self.size, self.dtype = ctx, (width, height), dtype
-        gl = glc.lib()
         self._rbos: list[int] = []
         self._fbos: list[int] = []
+        try:
+            self._allocate(width, height)
+        except moderngl.Error as exc:
+            self.release()
+            raise ContextError(f"cannot allocate a {width}x{height} render target "
+                               f"(samples={self.samples}): {' '.join(str(exc).split())}") from None
+
+    def _allocate(self, width: int, height: int) -> None:
+        ctx = self.ctx
+        self.color = self.resolve_texture = self.resolve_depth = self.resolve_fbo = None
         if self.samples:
-            self.color = ctx.renderbuffer((width, height), 4, samples=self.samples, dtype=dtype)
+            self.color = ctx.renderbuffer((width, height), 4, samples=self.samples, dtype=self.dtype)
             self.fbo = self._assemble(self.color.glo, glc.RENDERBUFFER, self.samples)
-            self.resolve_texture = ctx.texture((width, height), 4, dtype=dtype)
+            self.resolve_texture = ctx.texture((width, height), 4, dtype=self.dtype)
             self.resolve_depth = ctx.depth_texture((width, height))
             self.resolve_fbo = ctx.framebuffer(self.resolve_texture, self.resolve_depth)
         else:
-            self.color = ctx.texture((width, height), 4, dtype=dtype)
+            self.color = ctx.texture((width, height), 4, dtype=self.dtype)
             self.fbo = self._assemble(self.color.glo, glc.TEXTURE_2D, 0)
             self.resolve_texture, self.resolve_fbo, self.resolve_depth = self.color, self.fbo, None
-        del gl
 
     def _assemble(self, color_glo: int, color_kind: int, samples: int) -> moderngl.Framebuffer:
         gl = glc.lib()
@@ -128,8 +140,9 @@ class RenderTarget:
         return np.frombuffer(raw, dtype=np.float32).reshape(self.size[1], self.size[0])[::-1].copy()
 
     def release(self) -> None:
-        for obj in (self.color, self.resolve_texture, self.resolve_depth, self.resolve_fbo):
-            if obj is not None and obj is not self.fbo:
+        for obj in (getattr(self, "color", None), getattr(self, "resolve_texture", None),
+                    getattr(self, "resolve_depth", None), getattr(self, "resolve_fbo", None)):
+            if obj is not None and obj is not getattr(self, "fbo", None):
                 try:
                     obj.release()
                 except Exception:

@@ -17,7 +17,7 @@ import moderngl
 import numpy as np
 
 from .. import transforms as T
-from ..errors import ParameterError
+from ..errors import ContextError, ParameterError
 from ..gl.context import get_context
 from ..gl.resources import MeshCache
 from ..gl.shaders import Program, ShaderLibrary
@@ -54,7 +54,23 @@ PassFn = Callable[["Renderer", Frame], None]
 SCENE_PASSES: list[tuple[str, PassFn]] = []  # (extras key, pass), run before the opaque pass
 LATE_PASSES: list[tuple[str, PassFn]] = []  # (extras key, pass), run after the transparent pass
 # Scene section → module that registers its passes, imported the first time a scene has that section.
-PASS_MODULES: dict[str, str] = {"particles": "sintesis.passes.particles"}
+PASS_MODULES: dict[str, str] = {"particles": "sintesis.passes.particles", "skybox": "sintesis.passes.skybox",
+                                "shadows": "sintesis.passes.shadows", "mirrors": "sintesis.passes.reflection"}
+# The order scene passes run in, whatever order their modules were imported in (others after these):
+# the environment behind everything (8.1), the light's view (shadow map) or the receivers with their
+# projected shadows (7.3), then the mirrored scene inside each mirror (7.2).
+SCENE_PASS_ORDER: tuple[str, ...] = ("skybox", "shadows", "mirrors")
+# [render] transparency → "module:function(renderer, frame, items, **state)" drawing the transparent
+# objects after the opaque ones: sorted back to front (Listing 7.1) or weighted blended (order-independent).
+TRANSPARENCY_PASSES: dict[str, str] = {"sorted": "sintesis.passes.transparency:draw_sorted",
+                                       "weighted": "sintesis.passes.oit:draw_weighted"}
+# Material feature → module with ``defines(item) -> dict`` (#defines for the object's own material program),
+# ``bind(renderer, prog, item, frame)`` (its uniforms and textures) and ``SHADINGS`` (the programs that have
+# its GLSL block; an object with another shading is drawn with the Phong program). Chapter 8.
+MATERIAL_FEATURES: dict[str, str] = {"lattice": "sintesis.passes.lattice",
+                                     "solid_texture": "sintesis.passes.solid_texture",
+                                     "bump": "sintesis.passes.bump", "displacement": "sintesis.passes.displacement",
+                                     "environment": "sintesis.passes.environment"}
 # Material feature → "module:function(renderer, item, frame) -> (Program, uniforms) | None": a technique
 # that replaces an object's program when the draw names none (chapter 12's animated shaders, …).
 FEATURE_PROGRAMS: dict[str, str] = {"animate": "sintesis.animation.shading:program_for_item"}
@@ -69,6 +85,18 @@ def _feature_program(renderer: "Renderer", item: DrawItem, frame: "Frame"):
             if got is not None:
                 return got
     return None
+
+
+def _hook(spec: str):
+    import importlib
+    if ":" in spec:
+        mod, _, name = spec.partition(":")
+        return getattr(importlib.import_module(mod), name)
+    return importlib.import_module(spec)
+
+
+def _pass_rank(entry: tuple[str, PassFn]) -> int:
+    return SCENE_PASS_ORDER.index(entry[0]) if entry[0] in SCENE_PASS_ORDER else len(SCENE_PASS_ORDER)
 
 
 def _load_pass_modules(extras: Mapping[str, Any]) -> None:
@@ -137,8 +165,11 @@ class Renderer:
     def render(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
                camera: Camera | None = None) -> np.ndarray:
         """Draw ``scene`` at ``time`` and return RGBA uint8 (height, width, 4), first row at the top."""
-        self.draw(scene, time, overrides, camera)
-        image = self.target.read()
+        try:
+            self.draw(scene, time, overrides, camera)
+            image = self.target.read()
+        except moderngl.Error as exc:  # out of memory, lost context, a driver's own refusal
+            raise ContextError(driver_message(exc)) from None
         if scene.post:
             from ..imaging import apply_post  # chapter 9
             image = apply_post(image, scene.post)
@@ -187,17 +218,18 @@ class Renderer:
         self.lights_ubo.write(pack_lights(frame.scene.lights_at(frame.env), frame.view))
         if frame.scene.extras:
             _load_pass_modules(frame.scene.extras)
-        for key, fn in SCENE_PASSES:
+        # Scene passes may draw some objects themselves (a mirror, a shadow receiver): they add their ids here.
+        drawn: set[int] = frame.data.setdefault("drawn", set())
+        for key, fn in sorted(SCENE_PASSES, key=_pass_rank):
             if key in frame.scene.extras:
                 fn(self, frame)
-        opaque = [it for it in frame.items if not it.material.transparent]
-        transparent = [it for it in frame.items if it.material.transparent]
+        opaque = [it for it in frame.items if not it.material.transparent and it.id not in drawn]
+        transparent = [it for it in frame.items if it.material.transparent and it.id not in drawn]
         depth = frame.scene.depth_test
         # Objects that share a mesh and a material are drawn together, instanced.
         self.draw_batched(opaque, frame, depth_test=depth)
-        # Listing 7.1: transparent objects after the opaque ones, back to front, depth writes off.
-        for it in self.back_to_front(transparent, frame.view):
-            self.draw_item(it, frame, depth_test=depth, depth_write=False, blend=it.material.blend)
+        # Transparent objects after the opaque ones (Listing 7.1).
+        self.draw_transparent(transparent, frame, depth_test=depth)
         for key, fn in LATE_PASSES:
             if key in frame.scene.extras:
                 fn(self, frame)
@@ -213,6 +245,15 @@ class Renderer:
         """
         from .batching import draw_batched
         draw_batched(self, items, frame, pre, **state)
+
+    def draw_transparent(self, items: list[DrawItem], frame: Frame, **state) -> None:
+        """The transparent objects, as ``[render] transparency`` says: sorted (Listing 7.1) or weighted (OIT)."""
+        if not items:
+            return
+        mode = frame.scene.extras.get("transparency", "sorted")
+        if mode not in TRANSPARENCY_PASSES:
+            raise ParameterError(f"transparency {mode!r}: expected one of {', '.join(TRANSPARENCY_PASSES)}")
+        _hook(TRANSPARENCY_PASSES[mode])(self, frame, items, **state)
 
     @staticmethod
     def back_to_front(items: list[DrawItem], view: np.ndarray) -> list[DrawItem]:
@@ -238,7 +279,9 @@ class Renderer:
         prog.bind_block("Lights", LIGHTS_BINDING)
         return prog
 
-    def material_program(self, item: DrawItem, defines: Mapping[str, Any] | None = None) -> Program:
+    def material_program(self, item: DrawItem, defines: Mapping[str, Any] | None = None,
+                         frame: Frame | None = None) -> Program:
+        """The object's program: its shading, its textures, its material features, the frame's passes' defines."""
         m = item.material
         shading = m.shading if item.mesh.mode in _TRIANGLE_MODES else "unlit"
         d = dict(defines or {})
@@ -246,18 +289,34 @@ class Renderer:
             if len(m.textures) > MAX_TEXTURES:
                 raise ParameterError(f"{item.name}: {len(m.textures)} textures; at most {MAX_TEXTURES} per material")
             d["TEXTURE_COUNT"] = len(m.textures)
+        if frame is not None:
+            d.update(frame.data.get("defines", {}))  # frame-wide: a shadow map
+        # A shadow map darkens per fragment: a Gouraud object is drawn with the Phong program then.
+        per_fragment = "SHADOW_MAP" in d and shading == "gouraud"
+        if item.mesh.mode in _TRIANGLE_MODES:
+            for key, mod in MATERIAL_FEATURES.items():
+                if key in m.features:
+                    feature = _hook(mod)
+                    d.update(feature.defines(item))
+                    per_fragment = per_fragment or shading not in feature.SHADINGS
+        if per_fragment:
+            shading = "phong"  # normals per fragment (bump, environment, …): the Phong program has them all
         return self.program_for(shading, d)
 
     def draw_item(self, item: DrawItem, frame: Frame, program: Program | None = None,
                   model: np.ndarray | None = None, color=None, uniforms: Mapping[str, Any] | None = None,
-                  mode: int | None = None, instances: int = 1, **state) -> None:
-        """Draw one item with the frame's camera; ``state`` goes to :func:`gl_state`."""
+                  mode: int | None = None, instances: int = 1, defines: Mapping[str, Any] | None = None,
+                  **state) -> None:
+        """Draw one item with the frame's camera; ``state`` goes to :func:`gl_state`.
+
+        ``defines`` are added to the item's own material program when ``program`` is not given.
+        """
         if program is None and item.material.features:
             got = _feature_program(self, item, frame)  # a technique's own program (FEATURE_PROGRAMS)
             if got is not None:
                 program, extra = got
                 uniforms = {**extra, **(uniforms or {})}
-        prog = program or self.material_program(item)
+        prog = program or self.material_program(item, defines, frame)
         model = item.model if model is None else model
         prog.set_if_present("model", model)
         prog.set_if_present("normal_matrix", T.normal_matrix(frame.view @ model))
@@ -295,10 +354,22 @@ class Renderer:
             self._bind_textures(prog, m)
         prog.set_if_present("texcoord_mode", {"planar": 1, "spherical": 2, "cylindrical": 3}.get(
             m.features.get("texcoords", "mesh"), 0))
+        if item.mesh.mode in _TRIANGLE_MODES:
+            for key, mod in MATERIAL_FEATURES.items():  # chapter 8's lattice, solid textures, bump, …
+                if key in m.features:
+                    _hook(mod).bind(self, prog, item, frame)
+        for k, v in frame.data.get("uniforms", {}).items():  # frame-wide: a shadow map, a mirror's clip plane
+            prog.set_if_present(k, v)
 
     def _bind_textures(self, prog: Program, m) -> None:
         from .textures import bind_material_textures  # chapter 6
         bind_material_textures(self, prog, m)
+
+
+def driver_message(exc: Exception) -> str:
+    """A moderngl/driver error as one line a user can act on."""
+    text = " ".join(str(exc).split())
+    return f"the OpenGL driver refused the frame: {text or type(exc).__name__}"
 
 
 def render_scene(scene: Scene, width: int | None = None, height: int | None = None, samples: int | None = None,

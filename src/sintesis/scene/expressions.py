@@ -138,4 +138,9 @@ def value(v, env: Mapping[str, float]) -> float:
     """A number, or an expression string evaluated in ``env``."""
     if isinstance(v, str):
         return evaluate(v, env)
-    return float(v)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) and not hasattr(v, "__float__"):
+        raise SceneError(f"expected a number or an expression, got {v!r}")
+    out = float(v)
+    if out != out or out in (float("inf"), float("-inf")):
+        raise SceneError(f"expected a finite number, got {v!r}")
+    return out

@@ -7,6 +7,7 @@ scene file and may not leave its folder unless ``allow_outside`` is given.
 
 from __future__ import annotations
 
+import re
 import sys
 from pathlib import Path
 from typing import Any, Iterable, Mapping
@@ -14,6 +15,7 @@ from typing import Any, Iterable, Mapping
 from pydantic import ValidationError
 
 from ..errors import SceneError, SintesisError
+from ..limits import limit
 from ..geometry.io import load_mesh
 from ..geometry.mesh import Mesh
 from ..geometry.primitives import PRIMITIVES, make_primitive
@@ -22,6 +24,7 @@ from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
 from .node import Node
 from .scene import Param, Scene, View
+from ..passes import sections as realism  # chapters 7–8: mirrors, shadows, cube maps, bump and height maps
 from .schema import EXTRA_SECTIONS, OBJECT_FEATURES, CameraSection, MaterialSection, ObjectSection, SceneFile
 
 if sys.version_info >= (3, 11):
@@ -29,8 +32,6 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-MAX_SCENE_BYTES = 8 * 1024 * 1024
-MAX_OBJECTS = 100_000
 
 
 def _loc(loc: Iterable[Any]) -> str:
@@ -42,7 +43,8 @@ def _loc(loc: Iterable[Any]) -> str:
                 str(part).startswith(("list[", "dict[", "function-", "literal[")) or "[" in str(part):
             continue  # pydantic's union-branch labels say nothing to a user
         else:
-            out += f".{part}" if out else str(part)
+            name = str(part) if re.fullmatch(r"[\w\-]+", str(part)) else repr(str(part))
+            out += f".{name}" if out else name
     return out or "(top level)"
 
 
@@ -55,7 +57,7 @@ def format_validation(err: ValidationError, file: Path | str) -> str:
     elif e["type"] == "literal_error":
         msg = f"expected {e.get('ctx', {}).get('expected', 'one of the listed values')}, got {e.get('input')!r}"
     extra = f" (and {len(err.errors()) - 1} more problems)" if len(err.errors()) > 1 else ""
-    return f"{file}: {_loc(e['loc'])}: {msg}{extra}"
+    return " ".join(f"{file}: {_loc(e['loc'])}: {msg}{extra}".splitlines())
 
 
 def parse_value(text: str) -> Any:
@@ -127,8 +129,8 @@ def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
 def read_toml(path: Path) -> dict:
     if not path.is_file():
         raise SceneError(f"{path}: no such scene file")
-    if path.stat().st_size > MAX_SCENE_BYTES:
-        raise SceneError(f"{path}: scene file larger than {MAX_SCENE_BYTES // (1024 * 1024)} MiB")
+    if path.stat().st_size > limit("SCENE_BYTES"):
+        raise SceneError(f"{path}: scene file larger than {limit('SCENE_BYTES')} bytes (SINTESIS_MAX_SCENE_BYTES)")
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError:
@@ -260,6 +262,16 @@ class _Builder:
                       samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
                       output=d.render.output, source=self.path, menu=list(d.menu),
                       extras={k: getattr(d, k) for k in EXTRA_SECTIONS if getattr(d, k, None)})
+        # Chapters 7–8: mirrors, shadows and the skybox as plain data (cube maps read now), checked
+        # against the objects they name (a mirror must be planar).
+        for k, load in realism.SECTIONS.items():
+            if k in scene.extras:
+                self.where = ""  # the messages name their key
+                scene.extras[k] = self._technique(load, scene.extras[k])
+        if d.render.transparency != "sorted":
+            scene.extras["transparency"] = d.render.transparency
+        self.where = ""
+        self._technique(lambda sc, _resolve: realism.check_scene(sc), scene)
         # Check every expression once now, so a bad name fails at load, not mid-render.
         self.where = ""
         try:
@@ -324,6 +336,12 @@ class _Builder:
         for k in OBJECT_FEATURES:
             if getattr(o, k, None) is not None:
                 features[k] = getattr(o, k)
+        for k, load in realism.FEATURES.items():  # chapter 8: read cube maps, normal and height maps now
+            if k in features:
+                if features[k] is False:
+                    del features[k]
+                    continue
+                features[k] = self._technique(load, features[k])
         if isinstance(o.alpha, str):  # alpha = "expression": a fade (chapter 12), same as animate.alpha
             from ..animation.sections import AnimateSection
             anim = features.get("animate") or AnimateSection()
@@ -373,8 +391,10 @@ class _Builder:
 
     def node(self, o: ObjectSection, where: str) -> Node:
         self.count += 1
-        if self.count > MAX_OBJECTS:
-            raise SceneError(f"{self.path}: more than {MAX_OBJECTS} objects")
+        if self.count > limit("OBJECTS"):
+            raise SceneError(f"{self.path}: more than {limit('OBJECTS')} objects (SINTESIS_MAX_OBJECTS)")
+        if where.count("children") >= limit("DEPTH"):
+            raise SceneError(f"{self.path}: {where[:60]}…: children nested deeper than {limit('DEPTH')}")
         self.where = f"{where}: "
         mesh = self.mesh(o.mesh)
         material = self.material(o)
@@ -383,11 +403,21 @@ class _Builder:
                 mesh = self._cached(("flat", id(mesh)), lambda: mesh.with_flat_normals())
             elif o.normals == "smooth" or (o.normals == "auto" and not mesh.has("normal")):
                 mesh = self._cached(("smooth", id(mesh)), lambda: mesh.with_smooth_normals())
+            if any(k in material.features for k in realism.NEEDS_TANGENTS) and not mesh.has("tangent"):
+                base = mesh  # bump mapping (section 8.4) needs tangents from the texture coordinates
+                mesh = self._cached(("tangents", id(base)), lambda: self._technique(lambda m, _r: m.with_tangents(), base))
         ops = [(k, v) for op in o.transform for k, v in op.items()]
         children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)]
         self.where = f"{where}: "
         return Node(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
                     visible=o.visible, pickable=o.pickable)
+
+    def _technique(self, load, value):
+        """Run a chapter 7–8 loader; its errors become one line naming the file and the key."""
+        try:
+            return load(value, self.resolve)
+        except SintesisError as exc:
+            raise SceneError(f"{self.path}: {self.where}{exc}") from None
 
     def _cached(self, key, make):
         if key not in self.meshes:

@@ -1,0 +1,58 @@
+"""Limits that protect the machine, checked before anything is allocated.
+
+A scene file, mesh, image or command line cannot make sintesis allocate
+unbounded memory or run for ever: each size below is checked first and
+refused with one clear line. Every limit can be raised (or lowered) with an
+environment variable ``SINTESIS_MAX_<NAME>``, e.g.
+``SINTESIS_MAX_RENDER_PIXELS=268435456 sintesis render …``.
+
+===================  ===========================  ==============================================
+name                 default                      what it bounds
+===================  ===========================  ==============================================
+RENDER_PIXELS        8192·8192 = 67,108,864       width × height of one rendered image
+IMAGE_PIXELS         16384·16384 = 268,435,456    pixels of an image file read
+MESH_VERTICES        20,000,000                   vertices of a mesh file
+MESH_FILE_BYTES      1 GiB                        size of a mesh file on disk
+PRIMITIVE_VERTICES   4,000,000                    vertices of a generated primitive or patch
+SCENE_BYTES          8 MiB                        size of a scene file
+OBJECTS              100,000                      objects in a scene
+DEPTH                64                           nesting depth of ``children``
+FRAMES               1,000,000                    frames of one animation render
+PARTICLES            10,000,000                   particles of one system
+TEXTURE3D_SIZE       512                          side of a generated 3D noise texture
+===================  ===========================  ==============================================
+
+The GL driver's own limits (``GL_MAX_TEXTURE_SIZE``, ``GL_MAX_3D_TEXTURE_SIZE``,
+``GL_MAX_SAMPLES``, printed by ``sintesis info``) apply on top of these.
+"""
+
+from __future__ import annotations
+
+import os
+
+DEFAULTS = {
+    "RENDER_PIXELS": 8192 * 8192,
+    "IMAGE_PIXELS": 16384 * 16384,
+    "MESH_VERTICES": 20_000_000,
+    "MESH_FILE_BYTES": 1 << 30,
+    "PRIMITIVE_VERTICES": 4_000_000,
+    "SCENE_BYTES": 8 << 20,
+    "OBJECTS": 100_000,
+    "DEPTH": 64,
+    "FRAMES": 1_000_000,
+    "PARTICLES": 10_000_000,
+    "TEXTURE3D_SIZE": 512,
+}
+
+
+def limit(name: str) -> int:
+    """The limit in force: ``SINTESIS_MAX_<NAME>`` if set to a positive integer, else the default."""
+    default = DEFAULTS[name]
+    raw = os.environ.get(f"SINTESIS_MAX_{name}")
+    if raw is None:
+        return default
+    try:
+        value = int(raw)
+    except ValueError:
+        return default
+    return value if value > 0 else default
