@@ -62,6 +62,7 @@ class Stencil:
 
 
 def stencil_off() -> None:
+    """Disable the stencil test and let every stencil bit be written again."""
     gl = glc.lib()
     gl.glDisable(glc.STENCIL_TEST)
     gl.glStencilMask(0xFF)
@@ -76,10 +77,17 @@ def clear_stencil(value: int = 0) -> None:
 
 
 def primitive_restart(enabled: bool, index: int = 0xFFFFFFFF) -> None:
+    """Turn primitive restart (triangle strips in one draw, Exercise 2.2) on or off."""
     gl = glc.lib()
     (gl.glEnable if enabled else gl.glDisable)(glc.PRIMITIVE_RESTART)
     if enabled:
         gl.glPrimitiveRestartIndex(index)
+
+
+def _set_color_mask(fbo: moderngl.Framebuffer, write: bool) -> None:
+    """moderngl wants one RGBA mask per colour attachment when there are several."""
+    n = len(getattr(fbo, "color_attachments", ()) or ())
+    fbo.color_mask = ((write,) * 4,) * n if n > 1 else (write,) * 4
 
 
 @contextmanager
@@ -100,7 +108,7 @@ def gl_state(ctx: moderngl.Context, *, depth_test: bool = True, depth_write: boo
         ctx.blend_equation = moderngl.FUNC_ADD
     ctx.front_face = front_face
     fbo.depth_mask = depth_write
-    fbo.color_mask = (color_write,) * 4
+    _set_color_mask(fbo, color_write)
     fbo.use()  # moderngl applies the masks when the framebuffer is bound
     if polygon_offset:
         ctx.polygon_offset = polygon_offset
@@ -116,6 +124,6 @@ def gl_state(ctx: moderngl.Context, *, depth_test: bool = True, depth_write: boo
             ctx.polygon_offset = (0.0, 0.0)
         ctx.wireframe = False
         fbo.depth_mask = True
-        fbo.color_mask = (True,) * 4
+        _set_color_mask(fbo, True)
         fbo.use()
         ctx.enable_only(moderngl.DEPTH_TEST | moderngl.PROGRAM_POINT_SIZE)
