@@ -24,12 +24,14 @@ Functions: :func:`brightness`, :func:`negative`, :func:`grayscale`,
 :func:`blend`, :func:`difference`, :func:`convolve`, :func:`flip`,
 :func:`scale`, :func:`swirl`, :func:`warp`, :func:`morph`,
 :func:`morph_frames`, :func:`fxaa`, :func:`chain`, :func:`apply_post`,
-:func:`draw_lines`, :func:`draw_triangles`; kernels :data:`PRESETS`,
+:func:`draw_lines`, :func:`draw_triangles`, :func:`read_framebuffer`,
+:func:`save_framebuffer` (Listing 9.4); kernels :data:`PRESETS`,
 :func:`parse_kernel`; chain steps :func:`make_pass`, :func:`parse_step`.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Iterator, Sequence
 
 import moderngl
@@ -48,7 +50,7 @@ from .passes.image.geometric import (Flip, Morph, Scale, Swirl, Warp, load_displ
 __all__ = [
     "brightness", "negative", "grayscale", "blend", "difference", "convolve", "flip", "scale", "swirl",
     "warp", "morph", "morph_frames", "fxaa", "chain", "apply_post", "draw_lines", "draw_triangles",
-    "query_samples", "PRESETS", "GREY_WEIGHTS", "parse_kernel", "as_kernel", "even_note", "separate", "make_pass",
+    "query_samples", "read_framebuffer", "save_framebuffer", "PRESETS", "GREY_WEIGHTS", "parse_kernel", "as_kernel", "even_note", "separate", "make_pass",
     "parse_step", "EFFECTS", "load_displacement", "load_pairs", "parse_grid", "ripple", "Pass",
 ]
 
@@ -144,45 +146,53 @@ def convolve(image, kernel, *, wrap: str = "clamp", normalize: bool = False, sep
     return _run([image], [Convolution(kernel, wrap, normalize, separable)], tile)
 
 
-def flip(image, direction: str = "horizontal") -> np.ndarray:
+def flip(image, direction: str = "horizontal", *, tile: int | None = None) -> np.ndarray:
     """Exercise 9.4: ``"horizontal"`` (left–right), ``"vertical"`` (top–bottom) or ``"both"``."""
-    return _run([image], [Flip(direction)])
+    return _run([image], [Flip(direction)], tile)
 
 
-def scale(image, factor: float) -> np.ndarray:
+def scale(image, factor: float, *, tile: int | None = None) -> np.ndarray:
     """Section 9.4: scale keeping the aspect ratio to round(factor · size), linear filtering."""
-    return _run([image], [Scale(factor)])
+    return _run([image], [Scale(factor)], tile)
 
 
-def swirl(image, angle: float = 3.0, radius: float = 0.5, center: tuple[float, float] = (0.5, 0.5)) -> np.ndarray:
-    """Figure 9.1: inside a circle (``radius`` × the shorter side) turn by angle·(1 − r/R)²."""
-    return _run([image], [Swirl(angle, radius, center)])
+def swirl(image, angle: float = 3.0, radius: float = 0.5, center: tuple[float, float] = (0.5, 0.5), *,
+          tile: int | None = None) -> np.ndarray:
+    """Figure 9.1: inside a circle (``radius`` × the shorter side) turn by angle·(1 − r/R)².
+
+    ``center`` is a fraction of (width, height); the source of output pixel p
+    is ``c + R(θ)(p − c)`` in image coordinates (x right, y down).
+    """
+    return _run([image], [Swirl(angle, radius, center)], tile)
 
 
-def warp(image, displacement="ripple", grid: tuple[int, int] | str = (16, 16)) -> np.ndarray:
+def warp(image, displacement="ripple", grid: tuple[int, int] | str | None = None, *,
+         tile: int | None = None) -> np.ndarray:
     """Figure 9.5: the image on a grid mesh whose vertices move by ``displacement``.
 
     ``displacement``: (rows + 1, cols + 1, 2) offsets in pixels (x right, y
     down), ``"ripple"``, or a file name (see
-    :mod:`sintesis.passes.image.geometric` for the format).
+    :mod:`sintesis.passes.image.geometric` for the format). ``grid`` (cols,
+    rows) defaults to 16 × 16, or to the displacement's own shape.
     """
     if isinstance(displacement, str) and displacement not in ("ripple",):
         displacement, grid = load_displacement(displacement, parse_grid(grid) if grid is not None else None)
-    return _run([image], [Warp(displacement, grid)])
+    return _run([image], [Warp(displacement, grid)], tile)
 
 
-def morph(a, b, t: float = 0.5, grid: tuple[int, int] | str = (16, 16), displacement=None, pairs=None) -> np.ndarray:
+def morph(a, b, t: float = 0.5, grid: tuple[int, int] | str = (16, 16), displacement=None, pairs=None, *,
+          tile: int | None = None) -> np.ndarray:
     """Section 9.4: frame ``t`` (0 = a, 1 = b) of the morph from ``a`` to ``b``.
 
     ``pairs`` (N × [xa, ya, xb, yb], pixels) or ``displacement`` (offsets of
     the mesh on b) say where things of ``a`` are in ``b``; with neither the
     morph is a cross-dissolve.
     """
-    return _run([a, b], [Morph(t, grid, displacement, pairs)])
+    return _run([a, b], [Morph(t, grid, displacement, pairs)], tile)
 
 
 def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16), displacement=None,
-                 pairs=None) -> Iterator[np.ndarray]:
+                 pairs=None, *, tile: int | None = None) -> Iterator[np.ndarray]:
     """The ``frames`` frames of the morph from ``a`` (first) to ``b`` (last), uploading each image once."""
     try:
         n = int(frames)
@@ -196,9 +206,15 @@ def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16),
     passes = [Morph(k / (n - 1), grid, displacement, pairs) for k in range(n)]
     h, w = first.array.shape[:2]
     gl = core.image_gl()
-    if max(w, h) > gl.limit:
-        raise ParameterError(f"image {w}x{h} exceeds the texture limit of {gl.limit} pixels a side; "
+    limit = min(gl.limit, tile) if tile else gl.limit
+    if max(w, h) > limit:
+        raise ParameterError(f"image {w}x{h} exceeds the texture limit of {limit} pixels a side, and "
                              "morph cannot be processed in tiles")
+    return _morph_iter(gl, first, second, passes)
+
+
+def _morph_iter(gl: core.ImageGL, first: _Image, second: _Image, passes: list[Morph]) -> Iterator[np.ndarray]:
+    h, w = first.array.shape[:2]
     components = max(first.array.shape[2], second.array.shape[2])
     tex = [core.upload(gl.ctx, first.array), core.upload(gl.ctx, first.like(second))]
     try:
@@ -214,9 +230,9 @@ def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16),
             t.release()
 
 
-def fxaa(image) -> np.ndarray:
+def fxaa(image, *, tile: int | None = None) -> np.ndarray:
     """Fast approximate antialiasing (FXAA 3.11 quality) of a finished image."""
-    return _run([image], [Fxaa()])
+    return _run([image], [Fxaa()], tile)
 
 
 # --------------------------------------------------------------------------- chains
@@ -257,13 +273,21 @@ def make_pass(step) -> Pass:
     """A chain step → a pass.
 
     A step is a :class:`Pass`, a name (``"negative"``), a text step
-    (``"brightness:1.6"``, ``"convolve:edges:mirror"``, ``"swirl:3:radius=0.4"``)
-    or a tuple ``(name, *args[, {keyword: value}])``.
+    (``"brightness:1.6"``, ``"convolve:edges:mirror"``, ``"swirl:3:radius=0.4"``),
+    a tuple ``(name, *args[, {keyword: value}])`` or a dict
+    ``{"effect": name, keyword: value, …}`` (a scene file's ``post`` entry).
     """
     if isinstance(step, Pass):
         return step
     if isinstance(step, str):
         return parse_step(step)
+    if isinstance(step, dict):  # a scene file's post list: {effect = "convolve", kernel = "edges"}
+        params = dict(step)
+        name = params.pop("effect", None) or params.pop("name", None)
+        if not isinstance(name, str):
+            raise ParameterError(f"post-processing step {step!r}: needs effect = \"name\" "
+                                 f"(one of {', '.join(EFFECTS)})")
+        return make_pass((name, params))
     if isinstance(step, (tuple, list)) and step and isinstance(step[0], str):
         name = ALIASES.get(step[0], step[0])
         args = list(step[1:])
@@ -332,6 +356,40 @@ def chain(image, steps: Sequence, *, tile: int | None = None) -> np.ndarray:
         if p.inputs != 1:
             raise ParameterError(f"chain step {p.describe()}: needs two images; chains take one")
     return _run([image], passes, tile)
+
+
+# --------------------------------------------------------------------------- read back (Listing 9.4)
+
+def read_framebuffer(framebuffer, components: int = 3) -> np.ndarray:
+    """Listing 9.4, first step: a framebuffer's pixels in main memory, (H, W, components) uint8.
+
+    ``framebuffer`` is a :class:`~sintesis.gl.target.RenderTarget` (resolved
+    first) or a moderngl framebuffer. Rows are packed with alignment 1 (the
+    listing's ``glPixelStorei(GL_PACK_ALIGNMENT, 1)``) and returned top row first.
+    """
+    from .gl.target import RenderTarget
+    if components not in (1, 3, 4):
+        raise ParameterError(f"components must be 1, 3 or 4, got {components}")
+    if isinstance(framebuffer, RenderTarget):
+        framebuffer.resolve()
+        fbo = framebuffer.resolve_fbo
+    elif isinstance(framebuffer, moderngl.Framebuffer):
+        fbo = framebuffer
+    else:
+        raise ParameterError(f"expected a RenderTarget or a moderngl Framebuffer, got {type(framebuffer).__name__}")
+    w, h = fbo.size
+    raw = fbo.read(components=components, alignment=1)
+    return np.frombuffer(raw, dtype=np.uint8).reshape(h, w, components)[::-1].copy()
+
+
+def save_framebuffer(framebuffer, path) -> Path:
+    """Listing 9.4: read a framebuffer back and store it in a file, atomically.
+
+    ``.rgb`` writes the raw RGB bytes as the listing does (top row first, as
+    :func:`sintesis.images.read_image` reads them); other suffixes go through Pillow.
+    """
+    from .images import write_image
+    return write_image(path, read_framebuffer(framebuffer, 3))
 
 
 def apply_post(image_or_texture, effects: Sequence) -> np.ndarray | moderngl.Texture:

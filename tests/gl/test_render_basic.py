@@ -180,3 +180,29 @@ def test_multiple_views_exercise_4_2():
     # Side view sees the quad edge-on: at most a 1-pixel line.
     red_right = np.all(img[:, 32:, :3] == [255, 0, 0], axis=-1)
     assert red_right.sum(axis=1).max() <= 2
+
+
+@pytest.mark.parametrize("asked", [0, 1, 2, 3, 4, 8, 64])
+def test_samples_obtained_are_what_the_driver_gave(ctx, asked):
+    from sintesis.gl.target import RenderTarget
+    max_samples = ctx.info["GL_MAX_SAMPLES"]
+    with RenderTarget(ctx, 8, 8, samples=asked) as t:
+        assert t.requested_samples == asked
+        if asked <= 1:
+            assert t.samples == 0
+        else:
+            assert 2 <= t.samples <= max_samples and (t.samples >= min(asked, max_samples))
+        t.clear((0, 1, 0, 1))
+        np.testing.assert_array_equal(t.read()[0, 0], [0, 255, 0, 255])
+
+
+def test_msaa_smooths_an_edge():
+    from sintesis.scene import build_scene
+    sc = build_scene({"render": {"size": [32, 32], "background": [1, 1, 1]}, "camera": ORTHO,
+                      "objects": [{"mesh": {"positions": [[-1, -1, 0], [1, -0.6, 0], [-1, 1, 0]]}, "color": [0, 0, 0]}]})
+    with Renderer(32, 32, samples=4) as r:
+        assert r.samples >= 4
+        smooth = r.render(sc)
+    hard = draw(sc)
+    levels = lambda img: len(np.unique(img[..., 0]))  # noqa: E731
+    assert levels(hard) == 2 and levels(smooth) > 2  # partial coverage appears only with MSAA

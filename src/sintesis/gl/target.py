@@ -22,6 +22,18 @@ from ..limits import limit
 
 
 _DEFAULT_FBO: dict[int, moderngl.Framebuffer] = {}
+RENDERBUFFER_SAMPLES = 0x8CAB
+
+
+def _renderbuffer_samples(glo: int) -> int:
+    """The sample count the driver really gave a renderbuffer (GL_RENDERBUFFER_SAMPLES)."""
+    import ctypes
+    gl = glc.lib()
+    value = ctypes.c_int(0)
+    gl.glBindRenderbuffer(glc.RENDERBUFFER, glo)
+    gl.glGetRenderbufferParameteriv(glc.RENDERBUFFER, RENDERBUFFER_SAMPLES, ctypes.byref(value))
+    gl.glBindRenderbuffer(glc.RENDERBUFFER, 0)
+    return int(value.value)
 
 
 def default_framebuffer(ctx: moderngl.Context) -> moderngl.Framebuffer:
@@ -49,7 +61,8 @@ class RenderTarget:
         if samples < 0:
             raise ParameterError(f"samples must be ≥ 0, got {samples}")
         self.requested_samples = samples
-        self.samples = min(samples, max_samples) if samples > 1 else 0
+        # moderngl takes powers of two; the driver may give more than asked (read back below).
+        self.samples = min(1 << (samples - 1).bit_length(), max_samples) if samples > 1 else 0
         self.ctx, self.size, self.dtype = ctx, (width, height), dtype
         self._rbos: list[int] = []
         self._fbos: list[int] = []
@@ -65,6 +78,7 @@ class RenderTarget:
         self.color = self.resolve_texture = self.resolve_depth = self.resolve_fbo = None
         if self.samples:
             self.color = ctx.renderbuffer((width, height), 4, samples=self.samples, dtype=self.dtype)
+            self.samples = _renderbuffer_samples(self.color.glo) or self.samples  # drivers may round up
             self.fbo = self._assemble(self.color.glo, glc.RENDERBUFFER, self.samples)
             self.resolve_texture = ctx.texture((width, height), 4, dtype=self.dtype)
             self.resolve_depth = ctx.depth_texture((width, height))

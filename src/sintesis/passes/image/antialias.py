@@ -75,7 +75,8 @@ def draw_triangles(vertices, size: tuple[int, int] = (128, 128), samples: int = 
     """Draw filled triangles (vertices (3·N, 2) in pixels, y down) into a target with ``samples``.
 
     Returns the image (H, W, 4) uint8, first row at the top, and the number of
-    samples per pixel the framebuffer has (0 = not multisampled).
+    samples per pixel the framebuffer has, as ``GL_SAMPLES`` reports it
+    (0 = not multisampled).
     """
     w, h = (int(v) for v in size)
     v = np.asarray(vertices, dtype="f4").reshape(-1, 2)
@@ -101,9 +102,8 @@ def draw_triangles(vertices, size: tuple[int, int] = (128, 128), samples: int = 
         finally:
             vao.release()
             vbo.release()
-        if got != target.samples:
-            raise ParameterError(f"the framebuffer reports {got} samples, the render target {target.samples}")
-        return image, target.samples
+        # The driver may round the request up (llvmpipe gives 4 when asked for 2): report what it gave.
+        return image, got if target.samples else 0
 
 
 def draw_lines(segments: Sequence, size: tuple[int, int] = (128, 128), samples: int = 0, width: float = 1.0,

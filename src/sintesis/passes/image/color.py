@@ -39,8 +39,8 @@ class Brightness(Pass):
 
     def __post_init__(self):
         self.factor = _number(self.factor, "brightness factor")
-        if self.factor < 0:
-            raise ParameterError(f"brightness factor must be ≥ 0, got {self.factor:g}")
+        if self.factor <= 0:
+            raise ParameterError(f"brightness factor must be > 0, got {self.factor:g}")
 
     def apply(self, gl, sources, out, pool):
         prog = gl.program("brightness")

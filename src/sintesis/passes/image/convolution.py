@@ -8,7 +8,8 @@ lower of the two middle taps counted from 0 (row ``rows // 2``, column
 ``cols // 2``), so there is one more tap before the centre than after it.
 
 As Listing 9.3 advises, the application works out once every tap's offset in
-texture units and its weight; zero weights are dropped. A kernel of rank 1
+texture units and its weight; zero weights are dropped, and the centre tap is
+read once for its weight and its opacity. A kernel of rank 1
 (checked with the SVD) is run as two 1-D passes, a row and then a column,
 through a float intermediate: m + n taps instead of m·n.
 """
@@ -30,7 +31,10 @@ PRESETS: dict[str, np.ndarray] = {
     "edges": np.array([[0, 1, 0], [1, -4, 1], [0, 1, 0]], dtype=np.float64),
 }
 MAX_SIDE = 255
-MID_DTYPE = "f4"
+# The row pass of a separable filter may write to half floats when their
+# rounding (2^-11 relative, times the column pass's gain) stays well under a
+# level of an 8-bit result; RGBA16F is half the memory traffic of RGBA32F.
+HALF_GAIN_LIMIT = 2.0
 _NUMBER = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
 
 
@@ -50,7 +54,7 @@ def parse_kernel(text: str) -> np.ndarray:
             num, _, den = c.partition("/")
             if not _NUMBER.match(num) or (den and not _NUMBER.match(den)):
                 raise ParameterError(f"kernel {text!r}: row {n}: {c!r} is not a number")
-            v = float(num) / float(den) if den else float(num)
+            v = float(num) / float(den) if den and float(den) != 0 else (float(num) if not den else np.inf)
             if not np.isfinite(v):
                 raise ParameterError(f"kernel {text!r}: row {n}: {c!r} is not a finite number")
             parsed.append(v)
@@ -105,19 +109,20 @@ def even_note(kernel: np.ndarray) -> str | None:
             f"(counting from 0, as scipy.ndimage.correlate with origin=0)")
 
 
-def taps(kernel: np.ndarray, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
-    """Offsets (N, 2) in texture units and weights (N,) of the non-zero taps (Listing 9.3).
+def taps(kernel: np.ndarray, size: tuple[int, int]) -> tuple[float, np.ndarray, np.ndarray]:
+    """The centre's weight, and offsets (N, 2) in texture units and weights (N,) of the other
+    non-zero taps (Listing 9.3).
 
     One texel is 1/width across and 1/height down (not 1/(width − 1): we
     sample texel centres).
     """
     w, h = size
     cy, cx = centre(kernel.shape)
-    rows, cols = np.nonzero(kernel)
-    if rows.size == 0:  # an all-zero kernel still needs one tap
-        rows, cols = np.array([cy]), np.array([cx])
+    nonzero = kernel != 0
+    nonzero[cy, cx] = False
+    rows, cols = np.nonzero(nonzero)
     offsets = np.stack([(cols - cx) / w, (rows - cy) / h], axis=1).astype(np.float32)
-    return offsets, kernel[rows, cols].astype(np.float32)
+    return float(kernel[cy, cx]), offsets, kernel[rows, cols].astype(np.float32)
 
 
 def separate(kernel: np.ndarray, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray] | None:
@@ -127,8 +132,11 @@ def separate(kernel: np.ndarray, tol: float = 1e-6) -> tuple[np.ndarray, np.ndar
     u, s, vt = np.linalg.svd(kernel)
     if s[0] == 0 or (s.size > 1 and s[1] > tol * s[0]):
         return None
-    root = np.sqrt(s[0])
-    col, row = u[:, 0] * root, vt[0] * root
+    # Scale so the row pass has unit gain (sum |row| = 1) and, when it can, only positive weights:
+    # its output then stays in the input's range.
+    v = vt[0] if vt[0].sum() >= 0 else -vt[0]
+    row = v / np.abs(v).sum()
+    col = u[:, 0] * s[0] * np.abs(vt[0]).sum() * (1.0 if vt[0].sum() >= 0 else -1.0)
     if not np.allclose(np.outer(col, row), kernel, atol=1e-9 * max(1.0, np.abs(kernel).max())):
         return None
     return col, row
@@ -156,13 +164,31 @@ class Convolution(Pass):
         parts = separate(self.kernel)
         if self.separable is None:
             nonzero = int(np.count_nonzero(self.kernel))
-            self._parts = parts if parts is not None and nonzero > rows + cols else None
+            # A second pass costs about as much as a few taps: separate only when it saves many.
+            self._parts = parts if parts is not None and nonzero > 2 * (rows + cols) else None
         elif self.separable:
             if parts is None:
                 raise ParameterError(f"kernel {rows}x{cols} has rank > 1: it cannot be run as two 1-D passes")
             self._parts = parts
         else:
             self._parts = None
+
+    def intermediate(self, source_dtype: str) -> str:
+        """Format of the row pass's result for an 8-bit ("f1") or float ("f4") source.
+
+        8 bits when the row pass has only positive weights (its result stays in
+        [0, 1]) and the column pass's gain is at most 1: the rounding of the
+        intermediate then moves the result by at most half a level before the
+        final rounding, so it stays within one level of the exact value, as
+        the one-pass filter does. Half floats when their rounding is small
+        against a level; 32-bit floats otherwise and for float images.
+        """
+        if source_dtype != "f1" or self._parts is None:
+            return "f4"
+        col, row = self._parts
+        if np.all(row >= 0) and np.abs(col).sum() <= 1.0 + 1e-9:
+            return "f1"
+        return "f2" if np.abs(self.kernel).sum() < HALF_GAIN_LIMIT else "f4"
 
     @property
     def uses_separable(self) -> bool:
@@ -172,15 +198,18 @@ class Convolution(Pass):
         return f"convolve {self.kernel.shape[0]}x{self.kernel.shape[1]}"
 
     def _draw(self, gl, source, kernel: np.ndarray, out: Surface) -> None:
-        offsets, weights = taps(kernel, (source.width, source.height))
+        center_weight, offsets, weights = taps(kernel, (source.width, source.height))
         n = len(weights)
         if 2 * n + 8 > gl.max_uniform_vectors:
             raise ParameterError(f"kernel {self.kernel.shape[0]}x{self.kernel.shape[1]} has {n} non-zero taps, more "
                                  f"than this GL's {gl.max_uniform_vectors} fragment uniform vectors allow")
         prog = gl.program("convolution", {"KERNEL_SIZE": n})
         set_sampling(source, "nearest", self.wrap)
-        # Flat arrays: a (2, 2) offsets array must not be taken for a matrix and transposed.
-        fullscreen(gl, prog, {"image": source}, out, {"offsets": offsets.ravel(), "weights": weights})
+        uniforms = {"center_weight": center_weight}
+        if n:
+            # Flat arrays: a (2, 2) offsets array must not be taken for a matrix and transposed.
+            uniforms.update(offsets=offsets.ravel(), weights=weights)
+        fullscreen(gl, prog, {"image": source}, out, uniforms)
 
     def apply(self, gl, sources, out, pool):
         src = sources[0]
@@ -188,8 +217,7 @@ class Convolution(Pass):
             self._draw(gl, src, self.kernel, out)
             return
         col, row = self._parts
-        # A float intermediate keeps the row pass's negative and > 1 values for the column pass.
-        mid = pool.take((src.width, src.height), MID_DTYPE)
+        mid = pool.take((src.width, src.height), self.intermediate(src.dtype))
         try:
             self._draw(gl, src, row[None, :], mid)
             self._draw(gl, mid.texture, col[:, None], out)

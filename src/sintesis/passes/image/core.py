@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import weakref
 from contextlib import contextmanager
-from typing import Callable, Iterator, Sequence
+from typing import Iterator, Sequence
 
 import moderngl
 import numpy as np
@@ -26,6 +26,7 @@ from ...gl import _glcalls as glc
 from ...gl.context import get_context
 from ...gl.shaders import Program, ShaderLibrary
 from ...gl.state import gl_state
+from ...gl.target import default_framebuffer
 
 # GL enums moderngl has no name for (mirrored repeat is not in its API).
 _TEXTURE_WRAP_S, _TEXTURE_WRAP_T = 0x2802, 0x2803
@@ -34,7 +35,7 @@ FILTERS = {"nearest": (moderngl.NEAREST, moderngl.NEAREST), "linear": (moderngl.
 # How a texture with fewer than four channels is seen by the shaders.
 SWIZZLE = {1: "RRR1", 2: "RRRG", 3: "RGB1", 4: "RGBA"}
 GL_DTYPE = {np.dtype(np.uint8): "f1", np.dtype(np.float32): "f4"}
-NP_DTYPE = {"f1": np.uint8, "f4": np.float32}
+NP_DTYPE = {"f1": np.uint8, "f2": np.float16, "f4": np.float32}
 
 
 class ImageGL:
@@ -154,14 +155,24 @@ class Surface:
             out = np.ascontiguousarray(out[..., [0, 3]])
         return out
 
+    def _release_fbo(self) -> None:
+        # moderngl rebinds its current framebuffer after making others: never leave it on a
+        # deleted name (binding one is GL_INVALID_OPERATION).
+        if self.fbo is None:
+            return
+        if self.ctx.fbo is self.fbo:
+            default_framebuffer(self.ctx).use()
+        self.fbo.release()
+        self.fbo = None
+
     def detach(self) -> moderngl.Texture:
         """Release the framebuffer and hand the texture to the caller."""
-        self.fbo.release()
+        self._release_fbo()
         tex, self.texture = self.texture, None
         return tex
 
     def release(self) -> None:
-        self.fbo.release()
+        self._release_fbo()
         if self.texture is not None:
             self.texture.release()
             self.texture = None
@@ -382,4 +393,3 @@ def check_same_size(a: np.ndarray, b: np.ndarray, what: str = "the two images") 
         raise ImageError(f"{what} differ in size: {a.shape[1]}x{a.shape[0]} and {b.shape[1]}x{b.shape[0]}")
 
 
-Factory = Callable[..., Pass]

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import moderngl
@@ -33,6 +33,7 @@ from ...errors import ParameterError
 from .core import Pass, fullscreen, set_sampling
 
 MAX_GRID = 1024
+DEFAULT_GRID = (16, 16)
 
 
 def _positive(value, what: str) -> float:
@@ -339,12 +340,13 @@ class Warp(Pass):
     """
 
     displacement: object = "ripple"
-    grid: tuple[int, int] | str = (16, 16)
+    grid: tuple[int, int] | str | None = None   # default 16 × 16, or the displacement array's
     name = "warp"
     halo = None
 
     def __post_init__(self):
-        self.grid = parse_grid(self.grid)
+        given = self.displacement is not None and not isinstance(self.displacement, str)
+        self.grid = parse_grid(self.grid) if self.grid is not None else (None if given else DEFAULT_GRID)
         if isinstance(self.displacement, str):
             if self.displacement not in WARP_FUNCTIONS:
                 raise ParameterError(f"warp function {self.displacement!r}: expected one of {', '.join(WARP_FUNCTIONS)}")

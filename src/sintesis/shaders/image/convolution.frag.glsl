@@ -3,8 +3,9 @@
 // The application computes, once, the offset of every tap in texture units
 // (dx / width, dy / height: one texel is 1/width, not 1/(width - 1), because
 // we sample texel centres) and its weight, already divided by any
-// normalisation, and drops the taps whose weight is zero. KERNEL_SIZE (the
-// number of taps left) is set by the application with a #define, so one file
+// normalisation, and drops the taps whose weight is zero. The centre texel
+// is read once, for its weight and for its opacity; KERNEL_SIZE, the number
+// of other taps, is set by the application with a #define, so one file
 // serves every filter size. A separable filter is run as two passes of this
 // shader, a row of taps and then a column.
 //
@@ -15,19 +16,25 @@
 #include "common.glsl"
 
 #ifndef KERNEL_SIZE
-#define KERNEL_SIZE 9
+#define KERNEL_SIZE 8
 #endif
 
+uniform float center_weight;
+#if KERNEL_SIZE > 0
 uniform vec2 offsets[KERNEL_SIZE];
 uniform float weights[KERNEL_SIZE];
+#endif
 
 void main()
 {
-    vec3 sum = vec3(0.0);
+    vec4 center = texture(image, v_texcoord);
+    vec3 sum = center.rgb * center_weight;
+#if KERNEL_SIZE > 0
     for (int i = 0; i < KERNEL_SIZE; i++)
     {
         vec4 texel = texture(image, v_texcoord + offsets[i]);
         sum += texel.rgb * weights[i];
     }
-    frag_color = vec4(sum, texture(image, v_texcoord).a);
+#endif
+    frag_color = vec4(sum, center.a);
 }

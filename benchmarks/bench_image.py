@@ -1,0 +1,176 @@
+"""Image processing (chapter 9): sintesis on the GPU against scipy.ndimage and OpenCV, in one run.
+
+On a 4096×4096 RGBA uint8 image, upload and download included for sintesis:
+
+- convolution with a 5×5 and a 15×15 Gaussian (rank 1): sintesis as it
+  chooses (two 1-D passes), sintesis forced to one m×n pass,
+  ``scipy.ndimage.correlate`` (one 2-D pass), scipy's two ``correlate1d``,
+  ``cv2.filter2D`` and ``cv2.sepFilter2D``;
+- a 5×5 kernel of rank > 1 (no separable path for anyone);
+- a three-effect chain, greyscale → edges (Table 9.1) → brightness 1.6:
+  ``sintesis.imaging.chain`` (one upload, ping-pong, one download) against
+  the same three steps in numpy + scipy and in OpenCV.
+
+Every contender runs at least twice and keeps its best wall time; the ratio is
+the contender's time over sintesis's (> 1: sintesis is faster). The CPU
+column is the process's CPU time in that run, all threads counted: llvmpipe
+and OpenCV use every core, scipy one. Results are
+checked against scipy before timing. Run: ``.venv/bin/python benchmarks/bench_image.py``
+(``--size 1024`` for a quick run).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+SIZE = 4096
+
+
+REPEAT = 3
+
+
+def best_of(fn, repeat: int | None = None) -> tuple[float, float]:
+    """Best wall time of ``repeat`` (≥ 2) runs, and the process CPU time of that run.
+
+    CPU time counts every thread (llvmpipe renders on all cores, OpenCV too),
+    so on a busy machine it shows the work done when the wall time cannot.
+    """
+    best = (float("inf"), float("inf"))
+    for _ in range(max(2, repeat or REPEAT)):
+        c0, t0 = time.process_time(), time.perf_counter()
+        fn()
+        t, c = time.perf_counter() - t0, time.process_time() - c0
+        if t < best[0]:
+            best = (t, c)
+    return best
+
+
+def gaussian(n: int) -> np.ndarray:
+    g = np.exp(-np.linspace(-2.0, 2.0, n) ** 2)
+    g /= g.sum()
+    return g
+
+
+def _check(ours: np.ndarray, ref: np.ndarray, what: str) -> None:
+    err = np.abs(ours[..., :3].astype(np.int32) - ref[..., :3].astype(np.int32)).max()
+    if err > 1:
+        raise AssertionError(f"{what}: sintesis differs from scipy by {err} levels")
+
+
+def bench_convolution(img: np.ndarray, n: int) -> list[tuple[str, str, float]]:
+    import cv2
+    import scipy.ndimage as ndi
+    from sintesis import imaging
+
+    g = gaussian(n)
+    k = np.outer(g, g)
+    k3 = k[:, :, None]
+    small = img[:256, :256]
+    ref = np.clip(np.round(ndi.correlate(small.astype(np.float64), k3, mode="nearest")), 0, 255)
+    _check(imaging.convolve(small, k), ref, f"{n}x{n} separable")
+    _check(imaging.convolve(small, k, separable=False), ref, f"{n}x{n} general")
+    task = f"convolve {n}×{n} Gaussian"
+    kf = k.astype(np.float32)
+    gf = g.astype(np.float32)
+    return [
+        (task, "sintesis (two 1-D passes)", best_of(lambda: imaging.convolve(img, k))),
+        (task, "sintesis (one m×n pass)", best_of(lambda: imaging.convolve(img, k, separable=False))),
+        (task, "scipy.ndimage.correlate", best_of(lambda: ndi.correlate(img, k3, mode="nearest"))),
+        (task, "scipy correlate1d ×2", best_of(lambda: ndi.correlate1d(ndi.correlate1d(img, g, axis=1, mode="nearest"),
+                                                                       g, axis=0, mode="nearest"))),
+        (task, "cv2.filter2D", best_of(lambda: cv2.filter2D(img, -1, kf, borderType=cv2.BORDER_REPLICATE))),
+        (task, "cv2.sepFilter2D", best_of(lambda: cv2.sepFilter2D(img, -1, gf, gf, borderType=cv2.BORDER_REPLICATE))),
+    ]
+
+
+def bench_general(img: np.ndarray) -> list[tuple[str, str, float]]:
+    import cv2
+    import scipy.ndimage as ndi
+    from sintesis import imaging
+
+    k = np.random.default_rng(0).random((5, 5))
+    k /= k.sum()
+    small = img[:256, :256]
+    _check(imaging.convolve(small, k),
+           np.clip(np.round(ndi.correlate(small.astype(np.float64), k[:, :, None], mode="nearest")), 0, 255),
+           "5x5 rank 5")
+    task = "convolve 5×5 rank 5"
+    return [
+        (task, "sintesis", best_of(lambda: imaging.convolve(img, k))),
+        (task, "scipy.ndimage.correlate", best_of(lambda: ndi.correlate(img, k[:, :, None], mode="nearest"))),
+        (task, "cv2.filter2D", best_of(lambda: cv2.filter2D(img, -1, k.astype(np.float32),
+                                                              borderType=cv2.BORDER_REPLICATE))),
+    ]
+
+
+def bench_chain(img: np.ndarray) -> list[tuple[str, str, float]]:
+    import cv2
+    import scipy.ndimage as ndi
+    from sintesis import imaging
+
+    edges = imaging.PRESETS["edges"]
+
+    def numpy_scipy(a):
+        # Each step rounded and clamped to 8 bits, as the GPU chain keeps RGBA8 between passes.
+        grey = np.round(a[..., :3].astype(np.float32).mean(axis=2))
+        e = np.clip(np.round(ndi.correlate(grey, edges.astype(np.float32), mode="nearest")), 0, 255)
+        out = np.empty_like(a)
+        out[..., :3] = np.clip(np.round(e * 1.6), 0, 255)[..., None]
+        out[..., 3] = a[..., 3]
+        return out
+
+    m = np.zeros((4, 4), np.float32)
+    m[:3, :3] = 1.0 / 3.0
+    m[3, 3] = 1.0
+
+    def opencv(a):
+        grey = cv2.transform(a, m)                       # r = g = b = mean, alpha kept, saturated to uint8
+        e = cv2.filter2D(grey, -1, edges.astype(np.float32), borderType=cv2.BORDER_REPLICATE)
+        e[..., 3] = a[..., 3]
+        return cv2.convertScaleAbs(e, alpha=1.6)          # saturating ×1.6 (alpha 255 stays 255)
+
+    steps = ["grayscale", ("convolve", "edges"), ("brightness", 1.6)]
+    small = img[:256, :256]
+    _check(imaging.chain(small, steps), numpy_scipy(small), "chain")
+    task = "chain grey→edges→×1.6"
+    return [
+        (task, "sintesis chain", best_of(lambda: imaging.chain(img, steps))),
+        (task, "numpy + scipy.ndimage", best_of(lambda: numpy_scipy(img))),
+        (task, "OpenCV", best_of(lambda: opencv(img))),
+    ]
+
+
+def table(rows: list[tuple[str, str, tuple[float, float]]]) -> str:
+    lines = [f"{'task':<28} {'contender':<28} {'wall (s)':>9} {'÷ sintesis':>11} {'cpu (s)':>8}"]
+    base: dict[str, float] = {}
+    for task, who, (t, c) in rows:
+        base.setdefault(task, t)  # the first row of each task is sintesis's own choice
+        lines.append(f"{task:<28} {who:<28} {t:>9.3f} {t / base[task]:>11.2f} {c:>8.3f}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> str:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--size", type=int, default=SIZE, help=f"image side in pixels (default {SIZE})")
+    parser.add_argument("--repeat", type=int, default=3, help="runs per contender, best kept (default 3)")
+    args = parser.parse_args(argv if argv is not None else [])
+    global REPEAT
+    REPEAT = max(2, args.repeat)
+    from sintesis.gl.context import get_context, info
+    i = info(get_context())
+    img = np.random.default_rng(1).integers(0, 256, (args.size, args.size, 4), dtype=np.uint8)
+    img[..., 3] = 255
+    rows = bench_convolution(img, 5) + bench_convolution(img, 15) + bench_general(img) + bench_chain(img)
+    import os
+    text = (f"image processing, {args.size}×{args.size} RGBA uint8, GL: {i['renderer']}, {os.cpu_count()} CPUs; "
+            f"best wall time of {REPEAT} runs; sintesis includes upload and download\n" + table(rows))
+    print(text)
+    return text
+
+
+if __name__ == "__main__":
+    import sys
+    main(sys.argv[1:])
