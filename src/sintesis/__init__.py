@@ -9,6 +9,8 @@ The public API (imported lazily, so ``import sintesis`` stays fast):
 - ``Mesh``, ``make_primitive(name, **params)``, ``load_mesh(path)`` — chapter 2
 - ``transforms`` — the book's matrices (chapters 3, 4, 7)
 - ``read_image(path)``, ``write_image(path, image)`` — PNG/JPEG/… and raw ``.rgb``
+- ``Texture2D``, ``load_texture(path, **sampler)`` — chapter 6; ``textures`` for cube maps, noise (chapter 8)
+- ``Track``, ``MotionPath``, ``ParticleSystem``, ``FrameRange`` — chapter 12 (``animation`` for the rest)
 - ``SintesisError`` — the exception family every user error belongs to
 """
 
@@ -26,7 +28,10 @@ _EXPORTS = {
     "Mesh": "sintesis.geometry.mesh", "make_primitive": "sintesis.geometry.primitives",
     "load_mesh": "sintesis.geometry.io",
     "read_image": "sintesis.images", "write_image": "sintesis.images",
+    "Texture2D": "sintesis.textures.texture", "load_texture": "sintesis.textures.texture",
     "SintesisError": "sintesis.errors",
+    "Track": "sintesis.animation.keyframes", "MotionPath": "sintesis.animation.paths",
+    "ParticleSystem": "sintesis.animation.particles", "FrameRange": "sintesis.animation.clock",
 }
 _MODULES = {"transforms", "curves", "imaging", "geometry", "scene", "render", "textures", "animation", "gallery"}
 

@@ -15,7 +15,7 @@ Curves (objects with ``point(u)``, ``derivative(u, order)``, ``domain``,
 - :func:`continuity` — which of C0, C1, C2, G0, G1 hold at a join, with the gaps.
 - :func:`arc_length_table`, :func:`point_at` — arc-length reparameterisation.
 - :func:`curve_mesh`, :func:`polygon_mesh`, :func:`points_mesh`,
-  :func:`control_net_mesh` — line meshes for drawing (C11.7).
+  :func:`control_net_mesh` — line meshes for drawing (C11.7); :func:`tube_mesh`.
 
 Surfaces are in :mod:`sintesis.curves.surfaces` (``hermite_patch``,
 ``bezier_patch``, ``bspline_patch`` → :class:`~sintesis.geometry.Mesh`), the
@@ -34,7 +34,7 @@ from .bspline import BSpline, bspline
 from .catmull_rom import CatmullRom, catmull_rom
 from .continuity import Continuity, continuity
 from .curve import Curve
-from .drawing import control_net_mesh, curve_mesh, points_mesh, polygon_mesh
+from .drawing import control_net_mesh, curve_mesh, points_mesh, polygon_mesh, tube_mesh
 from .hermite import Hermite, HermiteSpline, hermite
 from .solenoid import solenoid, solenoid_curve
 
@@ -42,6 +42,6 @@ __all__ = [
     "surfaces", "Curve", "Hermite", "HermiteSpline", "Bezier", "BSpline", "CatmullRom",
     "hermite", "bezier", "bezier_bernstein", "de_casteljau", "bernstein", "bernstein_matrix",
     "bspline", "catmull_rom", "continuity", "Continuity", "arc_length_table", "ArcLengthTable", "point_at",
-    "solenoid", "solenoid_curve", "curve_mesh", "polygon_mesh", "points_mesh", "control_net_mesh",
+    "solenoid", "solenoid_curve", "curve_mesh", "polygon_mesh", "points_mesh", "control_net_mesh", "tube_mesh",
     "M_H", "M_HB", "M_B", "M_BS", "M_CR", "power_row", "matrix_form",
 ]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .basis import power_row
+from .basis import CHUNK as _CHUNK, power_row
 from .curve import Curve
 
 
@@ -26,6 +26,9 @@ class UniformCubic(Curve):
         self.dim = points.shape[1]
         self.segments = len(points) - 3
         self.domain = (0.0, float(self.segments))
+        # C_i = M·G_i, the coefficient matrix of each segment (eq 11.4): Q(u) = U·C_i.
+        windows = np.stack([points[i:i + 4] for i in range(self.segments)])
+        self._coefficients = np.einsum("jk,skd->sjd", basis, windows)
 
     def segment_of(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Segment index i = floor(u) clipped to 0..segments−1, and the local parameter u − i."""
@@ -37,10 +40,9 @@ class UniformCubic(Curve):
         return self._points[i:i + 4]
 
     def _evaluate(self, u: np.ndarray, order: int) -> np.ndarray:
-        i, t = self.segment_of(u)
-        w = power_row(t, order) @ self.basis  # (N, 4) blending weights U·M
-        # U·M·G with G gathered per sample, one row at a time (no (N, 4, d) temporary).
-        q = w[:, 0:1] * self._points[i]
-        for k in range(1, 4):
-            q += w[:, k:k + 1] * self._points[i + k]
-        return q
+        out = np.empty((len(u), self.dim))
+        # In chunks, so that the gathered per-sample coefficient matrices stay in cache.
+        for start in range(0, len(u), _CHUNK):
+            i, t = self.segment_of(u[start:start + _CHUNK])
+            out[start:start + _CHUNK] = np.einsum("nk,nkd->nd", power_row(t, order), self._coefficients[i])
+        return out

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+CHUNK = 8192  # samples per pass of the vectorised evaluations
+
 #: Hermite basis (eq 11.10); G = [P1, P4, R1, R4].
 M_H = np.array([[2, -2, 1, 1],
                 [-3, 3, -2, -1],
@@ -41,25 +43,40 @@ M_CR = np.array([[-1, 3, -3, 1],
                  [-1, 0, 1, 0],
                  [0, 2, 0, 0]], dtype=np.float64) / 2.0
 
-_POWERS = np.array([3, 2, 1, 0])
-
-
 def power_row(u: np.ndarray, order: int = 0) -> np.ndarray:
     """The ``order``-th derivative of U = [u³ u² u 1] at each u: (N, 4).
 
     Order 1 gives [3u² 2u 1 0], order 2 [6u 2 0 0], order 3 [6 0 0 0], higher zeros.
     """
-    u = np.asarray(u, dtype=np.float64).reshape(-1, 1)
-    p = _POWERS - order  # exponent after differentiating ``order`` times
-    coef = np.ones(4)
-    for k in range(order):  # falling factorial p·(p−1)···, zero once an exponent has reached 0
-        coef = coef * np.maximum(_POWERS - k, 0)
-    return coef * u ** np.maximum(p, 0)
+    u = np.asarray(u, dtype=np.float64).reshape(-1)
+    out = np.zeros((len(u), 4))
+    if order == 0:
+        out[:, 3] = 1.0
+        out[:, 2] = u
+        np.multiply(u, u, out=out[:, 1])
+        np.multiply(out[:, 1], u, out=out[:, 0])
+    elif order == 1:
+        out[:, 2] = 1.0
+        out[:, 1] = 2.0 * u
+        out[:, 0] = 3.0 * u * u
+    elif order == 2:
+        out[:, 1] = 2.0
+        out[:, 0] = 6.0 * u
+    elif order == 3:
+        out[:, 0] = 6.0
+    return out
 
 
 def matrix_form(u: np.ndarray, basis: np.ndarray, geometry: np.ndarray, order: int = 0) -> np.ndarray:
-    """Q(u) = U·M·G for one geometry vector (4, d) or one per sample (N, 4, d): (N, d)."""
-    w = power_row(u, order) @ basis  # (N, 4): the four blending functions at each u
-    if geometry.ndim == 2:
-        return w @ geometry
-    return np.einsum("nk,nkd->nd", w, geometry)
+    """Q(u) = U·M·G for one geometry vector (4, d) or one per sample (N, 4, d): (N, d).
+
+    With one geometry vector, M·G is the coefficient matrix C of eq 11.4 (Q = U·C), formed once.
+    """
+    u = np.asarray(u, dtype=np.float64).reshape(-1)
+    if geometry.ndim == 3:
+        return np.einsum("nk,nkd->nd", power_row(u, order) @ basis, geometry)
+    c = basis @ geometry
+    out = np.empty((len(u), geometry.shape[1]))
+    for start in range(0, len(u), CHUNK):  # in chunks: the (N, 4) rows of U stay in cache
+        out[start:start + CHUNK] = power_row(u[start:start + CHUNK], order) @ c
+    return out

@@ -16,7 +16,7 @@ from ._checks import as_order, as_params, as_points
 from .basis import M_B, matrix_form
 from .curve import Curve
 
-_CHUNK = 1 << 16  # samples per de Casteljau pass: bounds the (N, n+1, d) working array
+_CHUNK = 4096  # samples per de Casteljau pass: the (chunk, n+1, d) working array stays in cache
 
 
 def bernstein(n: int, k: int, u) -> np.ndarray:
@@ -53,12 +53,15 @@ def bezier_bernstein(control_points, u) -> np.ndarray:
 def _de_casteljau(p: np.ndarray, u: np.ndarray) -> np.ndarray:
     out = np.empty((len(u), p.shape[1]))
     for start in range(0, len(u), _CHUNK):
-        t = u[start:start + _CHUNK, None, None]
-        b = np.broadcast_to(p, (len(t),) + p.shape)
-        # Each level replaces the polygon by the points dividing its legs in the ratio t : 1 − t.
-        for _ in range(len(p) - 1):
-            b = (1.0 - t) * b[:, :-1] + t * b[:, 1:]
-        out[start:start + _CHUNK] = b[:, 0]
+        t = u[start:start + _CHUNK, None]
+        b = np.repeat(p[:, None, :], len(t), axis=1)  # (n+1, chunk, d): one contiguous slab per point
+        # Each level replaces the polygon by the points dividing its legs in the ratio t : 1 − t,
+        # (1 − t)·b_i + t·b_(i+1) = b_i + t·(b_(i+1) − b_i), written in place over the first k points.
+        for k in range(len(p) - 1, 0, -1):
+            leg = b[1:k + 1] - b[:k]
+            leg *= t
+            b[:k] += leg
+        out[start:start + _CHUNK] = b[0]
     return out
 
 

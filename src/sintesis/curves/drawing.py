@@ -2,7 +2,8 @@
 
 Curves are drawn as a ``line_strip`` of samples, control polygons as a
 ``line_strip`` (``line_loop`` when closed) with the control points as
-``points``, a patch's control net as ``lines``. 1D and 2D curves are padded
+``points``, a patch's control net as ``lines``; :func:`tube_mesh` sweeps a
+circle along a 3D curve for a shaded figure. 1D and 2D curves are padded
 with zeros to 3D (drawn in the z = 0 plane).
 """
 
@@ -11,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._checks import as_grid, as_points
+from ..errors import CurveError
 from ..geometry import Mesh
 
 
@@ -59,4 +61,43 @@ def control_net_mesh(grid, color=None) -> Mesh:
                 name="control_net")
 
 
-__all__ = ["curve_mesh", "polygon_mesh", "points_mesh", "control_net_mesh"]
+
+
+def tube_mesh(curve, radius: float = 0.05, samples: int | None = None, sides: int = 12, color=None) -> Mesh:
+    """A tube of ``radius`` swept along a 3D ``curve`` (figure 11.1's solenoid is drawn so).
+
+    The cross-section follows a parallel-transport frame (each sample's normal
+    is the last one made perpendicular to the new tangent), which does not
+    twist or flip at inflections as the Frenet frame does. Triangles face out.
+    """
+    from .surfaces import grid_triangles
+    if not np.isfinite(radius) or radius <= 0:
+        raise CurveError(f"tube: radius must be a positive number, got {radius!r}")
+    if isinstance(sides, bool) or not isinstance(sides, (int, np.integer)) or sides < 3:
+        raise CurveError(f"tube: sides must be an integer ≥ 3, got {sides!r}")
+    n = 32 * curve.segments + 1 if samples is None else int(samples)
+    u = np.linspace(*curve.domain, max(n, 2))
+    p = _pad3(curve.point(u))
+    t = _pad3(curve.derivative(u, 1))
+    t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-300)
+    normal = np.empty_like(t)
+    seed = np.eye(3)[np.argmin(np.abs(t[0]))]  # the axis least aligned with the first tangent
+    normal[0] = np.cross(np.cross(t[0], seed), t[0])
+    normal[0] /= np.linalg.norm(normal[0])
+    for i in range(1, len(t)):  # a recurrence along the curve: each frame comes from the one before
+        m = normal[i - 1] - np.dot(normal[i - 1], t[i]) * t[i]
+        normal[i] = m / max(np.linalg.norm(m), 1e-300)
+    binormal = np.cross(t, normal)
+    theta = np.linspace(0.0, 2 * np.pi, sides + 1)
+    # Offset cos θ·N − sin θ·B: with u along the curve and v around it, ∂u × ∂v points out.
+    off = np.cos(theta)[None, :, None] * normal[:, None] - np.sin(theta)[None, :, None] * binormal[:, None]
+    pos = (p[:, None] + radius * off).reshape(-1, 3)
+    attrs = {"position": pos, "normal": off.reshape(-1, 3),
+             "texcoord": np.stack(np.meshgrid(np.linspace(0, 1, len(u)), theta / (2 * np.pi), indexing="ij"),
+                                  -1).reshape(-1, 2)}
+    if color is not None:
+        attrs["color"] = np.broadcast_to(np.asarray(color, dtype=np.float64), (len(pos), len(color)))
+    return Mesh(attrs, grid_triangles(len(u) - 1, sides).reshape(-1), name="tube")
+
+
+__all__ = ["curve_mesh", "polygon_mesh", "points_mesh", "control_net_mesh", "tube_mesh"]

@@ -229,5 +229,35 @@ def bspline_patch(points, divisions=(16, 16), closed=(False, False)) -> Mesh:
     return tessellate(BSplinePatch(points, closed), divisions, "bspline_patch")
 
 
-__all__ = ["Patch", "HermitePatch", "BezierPatch", "BSplinePatch", "hermite_patch", "bezier_patch",
+_KINDS = {"bezier": BezierPatch, "hermite": HermitePatch, "bspline": BSplinePatch}
+
+
+def from_spec(spec: dict) -> Mesh:
+    """A patch mesh from a scene file's mesh table.
+
+    ``{ patch = "bezier" | "hermite" | "bspline", points = [[[x, y, z], ...], ...],
+    divisions = 16 | [nu, nv], closed = [false, false] }`` — ``points`` is the
+    control grid (for ``"hermite"`` the 4×4 geometry matrix G_H), ``divisions``
+    counts quads per segment, ``closed`` applies to B-splines only.
+    """
+    spec = dict(spec)
+    kind = spec.pop("patch")
+    if kind not in _KINDS:
+        raise CurveError(f"mesh: patch = {kind!r}: expected one of {', '.join(_KINDS)}")
+    if "points" not in spec:
+        raise CurveError(f"mesh: patch = {kind!r} needs 'points', the control grid [[[x, y, z], ...], ...]")
+    points = spec.pop("points")
+    divisions = spec.pop("divisions", 16)
+    closed = spec.pop("closed", None)
+    if closed is not None and kind != "bspline":
+        raise CurveError(f"mesh: 'closed' applies to patch = \"bspline\" only, not {kind!r}")
+    if spec:
+        raise CurveError(f"mesh: patch table has unknown keys {', '.join(sorted(spec))} "
+                         f"(expected points, divisions, closed)")
+    patch = BSplinePatch(points, closed if closed is not None else (False, False)) if kind == "bspline" \
+        else _KINDS[kind](points)
+    return tessellate(patch, divisions, f"{kind}_patch")
+
+
+__all__ = ["from_spec", "Patch", "HermitePatch", "BezierPatch", "BSplinePatch", "hermite_patch", "bezier_patch",
            "bspline_patch", "tessellate", "grid_triangles"]

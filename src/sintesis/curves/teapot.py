@@ -10,8 +10,10 @@ files work.
 
 The welded mesh is open where Newell's model is open: the rim's inner edge
 and the lid's outer edge (the lid sits inside the rim without touching it),
-and where the handle and the spout meet the body (they pierce it, they do not
-share its vertices) and at the spout's mouth.
+where the handle and the spout meet the body (they pierce it, they do not
+share its vertices; the handle's lower end touches a body vertex, which is
+not welded since the two surfaces meet there at an angle) and at the spout's
+mouth: 16 patch borders, 16·divisions boundary edges.
 """
 
 from __future__ import annotations
@@ -72,11 +74,28 @@ def teapot_patches() -> np.ndarray:
     return np.ascontiguousarray(g.transpose(0, 2, 1, 3))
 
 
-def _weld(pos: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """Indices of unique positions (to ``tol``) and, for every input vertex, its unique index."""
-    keys = np.round(pos / tol).astype(np.int64)
-    _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
-    return first, inverse.reshape(-1)
+def _weld(pos: np.ndarray, nor: np.ndarray, candidates: np.ndarray, tol: float,
+          min_cos: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """Indices of the welded vertices and, for every input vertex, its welded index.
+
+    Only ``candidates`` (the patches' border samples; interior samples are
+    unique) are compared. They weld when their positions agree to ``tol`` and
+    their normals to ``min_cos``: the handle's lower end touches the body at
+    one point without joining it, and welding there would average two
+    unrelated normals.
+    """
+    cand = np.nonzero(candidates)[0]
+    keys = np.round(pos[cand] / tol).astype(np.int64)
+    _, first, group = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    group = group.reshape(-1)
+    apart = np.sum(nor[cand] * nor[cand[first]][group], axis=1) < min_cos  # against the group's first
+    _, first2, sub = np.unique(np.stack([group, apart], 1), axis=0, return_index=True, return_inverse=True)
+    # Welded vertex ids: first the border groups, then every interior sample on its own.
+    inverse = np.empty(len(pos), np.int64)
+    inverse[cand] = sub.reshape(-1)
+    interior = np.nonzero(~candidates)[0]
+    inverse[interior] = len(first2) + np.arange(len(interior))
+    return np.concatenate([cand[first2], interior]), inverse
 
 
 def _cylindrical_texcoords(pos: np.ndarray, tris: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -128,7 +147,9 @@ def teapot(divisions: int = 8, size: float = 1.0, weld: bool = True) -> Mesh:
         uu, vv = np.meshgrid(u, u, indexing="ij")
         tex = np.tile(np.stack([uu, vv], -1).reshape(-1, 2), (len(patches), 1))
         return Mesh({"position": pos, "normal": nor, "texcoord": tex}, tris.reshape(-1), name="teapot")
-    first, inverse = _weld(pos, WELD_TOLERANCE * 3.3 * float(size))
+    edge = np.zeros((d + 1, d + 1), bool)
+    edge[[0, -1], :] = edge[:, [0, -1]] = True
+    first, inverse = _weld(pos, nor, np.tile(edge.reshape(-1), len(patches)), WELD_TOLERANCE * 3.3 * float(size))
     wpos = pos[first]
     # The normal of a welded vertex: the mean of the patches' normals there (equal where the
     # patches join smoothly; at the lid's and bottom's poles this also makes it exactly ±Y).

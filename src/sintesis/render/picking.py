@@ -219,6 +219,10 @@ class PickTarget:
         return decode_ids(rgb)[::-1].copy(), pi[::-1, :, 0].copy(), pi[::-1, :, 1].copy(), d[::-1].copy()
 
     def release(self) -> None:
+        from ..gl.target import default_framebuffer
+        current = getattr(self.ctx, "fbo", None)
+        if current is not None and current.glo == self.framebuffer.glo:
+            default_framebuffer(self.ctx).use()  # never leave moderngl bound to a name we delete
         for o in (self.framebuffer, self.color, self.primitive, self.depth):
             o.release()
 
@@ -231,6 +235,37 @@ def draw_ids(renderer: Renderer, frame: Frame, item: DrawItem, object_id: int, i
     prog = renderer.shaders.get(PROGRAM)
     renderer.draw_item(item, frame, program=prog, instances=instances, blend=None,
                        uniforms={"object_id": int(object_id), "instance_step": tuple(float(v) for v in instance_step)})
+
+
+def _covering(frame: Frame, scissor: tuple[int, int, int, int]) -> list[DrawItem]:
+    """The items whose projected bounding box may touch the scissor rectangle (conservative).
+
+    Skipping the others changes nothing in the pixels asked for and makes a
+    pick in a scene of thousands of objects draw a handful.
+    """
+    items = frame.items
+    if not items:
+        return []
+    lo = np.array([it.mesh.bounds()[0] for it in items], np.float64)
+    hi = np.array([it.mesh.bounds()[1] for it in items], np.float64)
+    corners = np.stack([np.stack([np.where(k & 1, hi[:, 0], lo[:, 0]), np.where(k & 2, hi[:, 1], lo[:, 1]),
+                                  np.where(k & 4, hi[:, 2], lo[:, 2]), np.ones(len(items))], -1)
+                        for k in range(8)], 1)                                  # (N, 8, 4)
+    models = np.array([it.model for it in items], np.float64)                  # (N, 4, 4)
+    pv = frame.projection.astype(np.float64) @ frame.view.astype(np.float64)
+    clip = np.einsum("ij,njk,nck->nci", pv, models, corners)                   # (N, 8, 4)
+    w = clip[..., 3]
+    behind = (w <= 1e-9).any(axis=1)  # a box crossing the eye plane: keep it, the bounds are unreliable
+    safe_w = np.where(w > 1e-9, w, 1.0)
+    vx, vy, vw, vh = frame.viewport
+    px = (clip[..., 0] / safe_w + 1) / 2 * vw + vx
+    py = (clip[..., 1] / safe_w + 1) / 2 * vh + vy
+    sx, sy, sw, sh = scissor
+    margin = 1.0 + np.array([float(it.material.features.get("point_size", 4.0)) / 2
+                             if it.mesh.mode == "points" else 1.0 for it in items])
+    hit = (px.min(1) - margin <= sx + sw) & (px.max(1) + margin >= sx) & \
+          (py.min(1) - margin <= sy + sh) & (py.max(1) + margin >= sy)
+    return [it for it, k in zip(items, hit | behind) if k]
 
 
 class Picker:
@@ -276,7 +311,8 @@ class Picker:
                     ctx.scissor = scissor
                 else:
                     ctx.scissor = frame.viewport
-                for it in frame.items:
+                items = frame.items if scissor is None else _covering(frame, scissor)
+                for it in items:
                     # Unpickable objects still hide what is behind them: drawn as background.
                     draw_ids(r, frame, it, it.id if it.node.pickable else BACKGROUND)
         finally:

@@ -215,13 +215,13 @@ def turbulence(points, seed: int = 0, octaves: int = 4, lacunarity: float = 2.0,
 
 # --- grids of texel centres: separable evaluation ---------------------------------------------
 
-def _axis_bands(n: int, freq: float) -> tuple[np.ndarray, np.ndarray, int]:
+def _axis_bands(n: int, freq: float) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]:
     """Fade weights Φ and weighted offsets Ψ along one axis, both (n, L), 2 non-zeros per row.
 
     For texel centre x_i = (i + ½)/n · freq in cell c_i with fraction f_i:
     Φ[i, c_i] = 1 − fade(f_i), Φ[i, c_i+1] = fade(f_i); Ψ = Φ · (x_i − lattice index).
     The noise at (x_i, y_j, z_k) is then Σ over lattice points of
-    Gx·Ψx·Φy·Φz + Gy·Φx·Ψy·Φz + Gz·Φx·Φy·Ψz.
+    Gx·Ψx·Φy·Φz + Gy·Φx·Ψy·Φz + Gz·Φx·Φy·Ψz. Also returns L (lattice points) and the cells c.
     """
     x = (np.arange(n, dtype=np.float64) + 0.5) / n * freq
     c = np.floor(x).astype(np.int64)
@@ -235,39 +235,56 @@ def _axis_bands(n: int, freq: float) -> tuple[np.ndarray, np.ndarray, int]:
     phi[rows, c + 1] = u
     psi[rows, c] = (1.0 - u) * f
     psi[rows, c + 1] = u * (f - 1.0)
-    return phi.astype(np.float32), psi.astype(np.float32), L
+    return phi.astype(np.float32), psi.astype(np.float32), L, c
 
 
-def _grid3(n: int, freq: float, perm: np.ndarray, period: int | None, block: int = 32) -> np.ndarray:
-    phi, psi, L = _axis_bands(n, freq)
-    c = np.argmax(phi + psi != 0, axis=1)            # first non-zero column: the cell of each texel
-    lat = _lattice(np.arange(L), period)
-    right = np.concatenate([psi.T, phi.T], axis=0)    # (2L, n): x step for [Gx-term | Gy,Gz-terms]
+Octave = tuple  # (frequency, permutation, period or None, weight)
+
+
+def _grid3(n: int, octaves: Sequence[Octave], block: int = 32) -> np.ndarray:
+    """Σ weight · noise over ``octaves`` at the texel centres of an n³ grid, [k, j, i] order.
+
+    Per block of z slices and per octave: the z step (a 2-band matrix against
+    the lattice slab's gradients), then y, then all octaves' x steps at once
+    as one matrix product, so the n³ output is written once.
+    """
+    bands = []
+    for freq, perm, period, weight in octaves:
+        phi, psi, L, c = _axis_bands(n, freq)
+        right = np.concatenate([psi.T, phi.T], axis=0) * np.float32(weight)   # (2L, n): [Gx-term | Gy,Gz-terms]
+        bands.append((phi, psi, L, c, _lattice(np.arange(L), period), perm, right))
+    right = np.concatenate([b[-1] for b in bands], axis=0)
+    g_table = GRAD3.astype(np.float32)
     out = np.empty((n, n, n), np.float32)
     for k0 in range(0, n, block):
         k1 = min(n, k0 + block)
-        z0, z1 = int(c[k0]), int(c[k1 - 1]) + 2
-        # Gradients of the lattice slab this block of z needs: (nz, L, L, 3) as [z, y, x].
-        h = _hash3(perm, lat[None, None, :], lat[None, :, None], lat[z0:z1, None, None])
-        g = GRAD3.astype(np.float32)[h]
-        fz, sz = phi[k0:k1, z0:z1], psi[k0:k1, z0:z1]  # (b, nz)
-        t1x = np.tensordot(fz, g[..., 0], axes=(1, 0))  # (b, L, L) [k, y, x]
-        t1y = np.tensordot(fz, g[..., 1], axes=(1, 0))
-        t1z = np.tensordot(sz, g[..., 2], axes=(1, 0))
-        t2x = np.matmul(phi, t1x)                     # (b, n, L) [k, j, x]
-        t2yz = np.matmul(psi, t1y) + np.matmul(phi, t1z)
-        left = np.concatenate([t2x, t2yz], axis=2).reshape(-1, 2 * L)
+        lefts = []
+        for phi, psi, L, c, lat, perm, _ in bands:
+            z0, z1 = int(c[k0]), int(c[k1 - 1]) + 2
+            # Gradients of the lattice slab this block of z needs: (nz, L, L, 3) as [z, y, x].
+            g = g_table[_hash3(perm, lat[None, None, :], lat[None, :, None], lat[z0:z1, None, None])]
+            fz, sz = phi[k0:k1, z0:z1], psi[k0:k1, z0:z1]   # (b, nz)
+            t1x = np.tensordot(fz, g[..., 0], axes=(1, 0))   # (b, L, L) [k, y, x]
+            t1y = np.tensordot(fz, g[..., 1], axes=(1, 0))
+            t1z = np.tensordot(sz, g[..., 2], axes=(1, 0))
+            t2x = np.matmul(phi, t1x)                      # (b, n, L) [k, j, x]
+            t2yz = np.matmul(psi, t1y) + np.matmul(phi, t1z)
+            lefts += [t2x, t2yz]
+        left = np.concatenate(lefts, axis=2).reshape((k1 - k0) * n, -1)
         out[k0:k1] = (left @ right).reshape(k1 - k0, n, n)
     return out
 
 
-def _grid2(n: int, freq: float, perm: np.ndarray, period: int | None) -> np.ndarray:
-    phi, psi, L = _axis_bands(n, freq)
-    lat = _lattice(np.arange(L), period)
-    g = GRAD2.astype(np.float32)[_hash2(perm, lat[None, :], lat[:, None])]   # (L, L, 2) [y, x]
-    left = np.concatenate([phi @ g[..., 0], psi @ g[..., 1]], axis=1)       # (n, 2L) [j, ·]
-    right = np.concatenate([psi.T, phi.T], axis=0)                           # (2L, n)
-    return (left @ right) * np.float32(SCALE2)
+def _grid2(n: int, octaves: Sequence[Octave]) -> np.ndarray:
+    """The 2D counterpart of :func:`_grid3`: (n, n) in [j, i] order (row 0 at t ≈ 0)."""
+    lefts, rights = [], []
+    for freq, perm, period, weight in octaves:
+        phi, psi, L, _ = _axis_bands(n, freq)
+        lat = _lattice(np.arange(L), period)
+        g = GRAD2.astype(np.float32)[_hash2(perm, lat[None, :], lat[:, None])]   # (L, L, 2) [y, x]
+        lefts.append(np.concatenate([phi @ g[..., 0], psi @ g[..., 1]], axis=1))  # (n, 2L) [j, ·]
+        rights.append(np.concatenate([psi.T, phi.T], axis=0) * np.float32(weight * SCALE2))
+    return np.concatenate(lefts, axis=1) @ np.concatenate(rights, axis=0)
 
 
 def _check_grid(size, scale, octaves, lacunarity, gain, tileable, kind, limit, what):
@@ -294,17 +311,20 @@ def _check_grid(size, scale, octaves, lacunarity, gain, tileable, kind, limit, w
 
 def _grid_sum(grid_fn, size, seed, scale, n, amps, total, lacunarity, tileable, kind):
     perms = permutations(_seed(seed), n)
-    out = None
+    octaves = []
     for o in range(n):
         freq = scale * lacunarity ** o
-        v = grid_fn(size, freq, perms[o], int(round(freq)) if tileable else None)
-        if kind == "turbulence":
-            np.abs(v, out=v)
-        v *= np.float32(amps[o] / total)
-        out = v if out is None else out.__iadd__(v)
+        octaves.append((freq, perms[o], int(round(freq)) if tileable else None, amps[o] / total))
     if kind == "fbm":
+        out = grid_fn(size, octaves)          # a linear sum: all octaves in one pass
         out *= np.float32(0.5)
         out += np.float32(0.5)
+    else:                                     # |noise| per octave, so one pass each
+        out = None
+        for freq, perm, period, weight in octaves:
+            v = np.abs(grid_fn(size, [(freq, perm, period, 1.0)]))
+            v *= np.float32(weight)
+            out = v if out is None else out.__iadd__(v)
     np.clip(out, 0.0, 1.0, out=out)
     return out
 
@@ -349,8 +369,11 @@ def noise_texture3d(size: int, seed: int = 0, scale: float = 4.0, octaves: int =
     S1 then says how many volumes fit in a unit of object space). ``"fbm"``
     maps the octave sum from ±1 to [0, 1] (``0.5 + 0.5·v``); ``"turbulence"``
     is already in [0, 1]. ``tileable`` (integer ``scale``) makes the volume
-    repeat seamlessly under a ``"repeat"`` wrap. Cached on disk (see
-    :func:`cache_dir`) unless ``cache=False``.
+    repeat seamlessly under a ``"repeat"`` wrap. The top octave may have at
+    most one lattice cell per texel (``scale · lacunarity^(octaves−1) ≤ size``;
+    finer octaves would only alias), and ``size ≤ 512``; both are checked
+    before anything is allocated. Cached on disk (see :func:`cache_dir`),
+    written atomically, unless ``cache=False``.
     """
     size, scale, n, amps, total = _check_grid(size, scale, octaves, lacunarity, gain, tileable, kind,
                                               MAX_SIZE_3D, "noise_texture3d")
@@ -369,14 +392,18 @@ def noise_texture3d(size: int, seed: int = 0, scale: float = 4.0, octaves: int =
 
 def noise_texture2d(size: int, seed: int = 0, scale: float = 4.0, octaves: int = 4, tileable: bool = True,
                     kind: str = "fbm", lacunarity: float = 2.0, gain: float = 0.5) -> np.ndarray:
-    """A (size, size) float32 noise image in [0, 1], row ``j`` at ``t = (j + ½)/size`` (GL order).
+    """A (size, size) float32 noise image in [0, 1], first row = top, like every image here.
 
-    The 2D counterpart of :func:`noise_texture3d` (height fields for bump
-    maps, particle turbulence); not cached, it is cheap.
+    Pixel (row r, column i) holds the noise at ``(s, t) · scale`` with
+    ``s = (i + ½)/size``, ``t = 1 − (r + ½)/size``, so ``Texture2D`` of it,
+    uploaded, samples ``noise(st · scale)``. The 2D counterpart of
+    :func:`noise_texture3d` (height fields for bump maps, particle
+    turbulence); not cached, it is cheap.
     """
     size, scale, n, amps, total = _check_grid(size, scale, octaves, lacunarity, gain, tileable, kind,
                                               MAX_SIZE_2D, "noise_texture2d")
-    return _grid_sum(_grid2, size, seed, scale, n, amps, total, float(lacunarity), tileable, kind)
+    grid = _grid_sum(_grid2, size, seed, scale, n, amps, total, float(lacunarity), tileable, kind)
+    return np.ascontiguousarray(grid[::-1])   # the grid's row 0 is t ≈ 0, the bottom of the image
 
 
 def texel_centres(size: int, scale: float, dim: int = 3) -> np.ndarray:

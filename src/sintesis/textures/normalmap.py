@@ -98,4 +98,4 @@ def noise_normal_map(size: int = 128, seed: int = 0, scale: float = 8.0, octaves
                      strength: float = 8.0) -> np.ndarray:
     """A tileable uint8 normal map of fBm bumps (Figure 8.6's rippled plane), (size, size, 3)."""
     h = noise_texture2d(size, seed=seed, scale=scale, octaves=octaves, tileable=True)
-    return normal_map_from_height(h[::-1], strength=strength, wrap="repeat")
+    return normal_map_from_height(h, strength=strength, wrap="repeat")

@@ -11,7 +11,10 @@ BLACK = (0, 0, 0)
 
 
 def _size(size) -> tuple[int, int]:
-    w, h = (size, size) if np.isscalar(size) else tuple(size)
+    pair = (size, size) if np.isscalar(size) else tuple(np.ravel(size).tolist())
+    if len(pair) != 2:
+        raise ParameterError(f"checkerboard size {size!r}: expected an integer or (width, height)")
+    w, h = pair
     for v in (w, h):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 1 <= v <= 16384:
             raise ParameterError(f"checkerboard size {size!r}: expected an integer (or width, height) in 1…16384")
@@ -27,13 +30,20 @@ def checkerboard(size: int | tuple[int, int], squares: int | tuple[int, int] = 8
     to square ``⌊x · squares / width⌋``, so sizes need not divide evenly.
     """
     w, h = _size(size)
-    sx, sy = (squares, squares) if np.isscalar(squares) else tuple(squares)
+    sq = (squares, squares) if np.isscalar(squares) else tuple(np.ravel(squares).tolist())
+    if len(sq) != 2:
+        raise ParameterError(f"checkerboard squares {squares!r}: expected an integer or (across, down)")
+    sx, sy = sq
     for v, n in ((sx, w), (sy, h)):
         if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 1 <= v <= n:
             raise ParameterError(f"checkerboard squares {squares!r}: expected an integer 1…{n} (one square ≥ 1 pixel)")
-    a, b = (np.asarray(c, dtype=np.uint8).reshape(-1) for c in colors)
-    if a.shape != b.shape or a.size not in (1, 3, 4):
-        raise ParameterError(f"checkerboard colors {colors!r}: expected two colours with 1, 3 or 4 components")
+    try:
+        a, b = (np.asarray(c, dtype=np.float64).reshape(-1) for c in colors)
+    except (TypeError, ValueError):
+        a = b = np.zeros(0)
+    if a.shape != b.shape or a.size not in (1, 3, 4) or not all(np.all((v >= 0) & (v <= 255)) for v in (a, b)):
+        raise ParameterError(f"checkerboard colors {colors!r}: expected two colours of 1, 3 or 4 components in 0…255")
+    a, b = np.round(a).astype(np.uint8), np.round(b).astype(np.uint8)
     col = (np.arange(w) * sx) // w
     row = (np.arange(h) * sy) // h
     odd = (row[:, None] + col[None, :]) % 2 == 1

@@ -16,8 +16,9 @@ texel for texel, what the GLSL computes (the volume is read by
 - wood: rings around the object's y axis, ``r = |p.xz| · rings + S2 · n(p·S1)``,
   a triangle wave across each ring, dark at the ring boundaries, plus a
   fine grain stretched along y.
-- marble: veins across x, ``0.5 + 0.5 · sin(2π (p.x · veins + S2 · T(p·S1)))``
-  with Perlin's turbulence T summed over 4 octaves of the same volume.
+- marble: thin dark veins where ``sin(π (p.x · veins + S2 · T(p·S1)))`` crosses
+  zero, with Perlin's turbulence T summed over 3 octaves of the same volume:
+  the straight stripes ``sin(x)`` bent by turbulence, Perlin's marble.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ MARBLE_BASE = (0.93, 0.92, 0.88)
 MARBLE_VEIN = (0.22, 0.24, 0.32)
 #: Grain frequency relative to S1 across (x, y, z): long streaks along the trunk (y).
 GRAIN_SCALE = (6.0, 0.75, 6.0)
-TURBULENCE_OCTAVES = 4
+TURBULENCE_OCTAVES = 3
 
 NoiseSource = np.ndarray | Callable[[np.ndarray], np.ndarray] | None
 
@@ -68,7 +69,7 @@ def _mix(a, b, t) -> np.ndarray:
     return a + (b - a) * np.asarray(t)[..., None]
 
 
-def wood(p, s1: float = 1.0, s2: float = 2.0, noise: NoiseSource = None, rings: float = 6.0,
+def wood(p, s1: float = 1.0, s2: float = 1.0, noise: NoiseSource = None, rings: float = 6.0,
          light=LIGHT_WOOD, dark=DARK_WOOD) -> np.ndarray:
     """Wood colour (..., 3) in [0, 1] at object-space points ``p`` (..., 3).
 
@@ -100,20 +101,18 @@ def turbulence_from(n: Callable[[np.ndarray], np.ndarray], q: np.ndarray,
     return total / norm
 
 
-def marble(p, s1: float = 1.0, s2: float = 2.0, noise: NoiseSource = None, veins: float = 1.5,
+def marble(p, s1: float = 0.35, s2: float = 2.5, noise: NoiseSource = None, veins: float = 1.5,
            base=MARBLE_BASE, vein=MARBLE_VEIN) -> np.ndarray:
     """Marble colour (..., 3) in [0, 1] at object-space points ``p`` (..., 3).
 
-    Stripes ``veins`` per unit along x, bent by ``s2 ·`` turbulence of
-    ``noise(p · s1)``; the dark vein is where the sine is lowest.
+    ``veins`` veins per unit along x, bent by ``s2 ·`` turbulence of
+    ``noise(p · s1)``; a vein is where the sine crosses zero.
     """
     p = _p(p)
     n = _noise_fn(noise)
     t = turbulence_from(n, p * s1)
-    v = 0.5 + 0.5 * np.sin(2.0 * np.pi * (p[..., 0] * veins + s2 * t))
-    k = 1.0 - v
-    k = k * k
-    k = k * k
+    k = 1.0 - np.abs(np.sin(np.pi * (p[..., 0] * veins + s2 * t)))
+    k = k * k * k
     return np.clip(_mix(base, vein, k), 0.0, 1.0)
 
 

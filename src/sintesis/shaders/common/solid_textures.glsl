@@ -13,7 +13,7 @@ const vec3 DARK_WOOD = vec3(0.42, 0.24, 0.10);
 const vec3 GRAIN_SCALE = vec3(6.0, 0.75, 6.0);   // long grain streaks along the trunk (y)
 const vec3 MARBLE_BASE = vec3(0.93, 0.92, 0.88);
 const vec3 MARBLE_VEIN = vec3(0.22, 0.24, 0.32);
-const int TURBULENCE_OCTAVES = 4;
+const int TURBULENCE_OCTAVES = 3;
 
 // Rings around the y axis, `rings` per unit of distance, displaced by the noise.
 vec3 wood(vec3 p, float s1, float s2, float rings, vec3 light, vec3 dark)
@@ -31,14 +31,12 @@ vec3 wood(vec3 p, float s1, float s2)
     return wood(p, s1, s2, 6.0, LIGHT_WOOD, DARK_WOOD);
 }
 
-// Veins across x, `veins` per unit, bent by turbulence: sin(x + turbulence), Perlin's marble.
+// Veins across x, `veins` per unit: where sin(x + turbulence) crosses zero (Perlin's marble).
 vec3 marble(vec3 p, float s1, float s2, float veins, vec3 base, vec3 vein)
 {
     float t = turbulence3(p * s1, TURBULENCE_OCTAVES);
-    float v = 0.5 + 0.5 * sin(6.28318530718 * (p.x * veins + s2 * t));
-    float k = 1.0 - v;
-    k = k * k;
-    k = k * k;
+    float k = 1.0 - abs(sin(3.14159265359 * (p.x * veins + s2 * t)));
+    k = k * k * k;
     return clamp(mix(base, vein, k), 0.0, 1.0);
 }
 

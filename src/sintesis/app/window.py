@@ -1,0 +1,416 @@
+"""The window (C1.1, C1.2): GLFW for the window and input, imgui for menus and overlays.
+
+The window's OpenGL 3.3 core context is wrapped by moderngl and made the
+context sintesis renders with (:func:`sintesis.gl.context.use_context`), so
+the viewer draws with the same :class:`~sintesis.render.Renderer` as
+headless rendering, into the renderer's own framebuffer, which is then
+copied to the window's default framebuffer (the book's double-buffered
+display, Listing 1.1); imgui draws the overlay and the pop-up menu on top.
+
+GLFW's callbacks become the application's ``dispatch_*`` calls, in
+framebuffer pixels with the origin at the top left. The loop sleeps until
+an event or the next timer unless something asked for a redisplay.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time as _time
+from typing import Any
+
+import numpy as np
+
+from ..errors import ContextError
+from . import events as ev
+from .app import App
+from .menus import Menu
+
+_GL_READ_FRAMEBUFFER, _GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
+_GL_COLOR_BUFFER_BIT, _GL_NEAREST = 0x4000, 0x2600
+_GL_PACK_ALIGNMENT, _GL_RGB, _GL_UNSIGNED_BYTE = 0x0D05, 0x1907, 0x1401
+HELP_HINT = "use `sintesis render` to render images without a display"
+
+
+def _glfw():
+    try:
+        import glfw
+    except ImportError:
+        raise ContextError("the viewer needs the glfw package (pip install 'sintesis[viewer]'); " + HELP_HINT) from None
+    return glfw
+
+
+def display_problem() -> str | None:
+    """Why no window can be opened here (None when a display looks available)."""
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return "no display (DISPLAY is not set)"
+    return None
+
+
+def _special_map(glfw) -> dict[int, str]:
+    m = {getattr(glfw, f"KEY_F{i}"): f"F{i}" for i in range(1, 13)}
+    m.update({glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down",
+              glfw.KEY_PAGE_UP: "page_up", glfw.KEY_PAGE_DOWN: "page_down", glfw.KEY_HOME: "home",
+              glfw.KEY_END: "end", glfw.KEY_INSERT: "insert"})
+    return m
+
+
+def _control_map(glfw) -> dict[int, str]:
+    # GLUT delivers these as keyboard characters, not special keys.
+    return {glfw.KEY_ESCAPE: ev.ESCAPE, glfw.KEY_ENTER: ev.ENTER, glfw.KEY_KP_ENTER: ev.ENTER,
+            glfw.KEY_TAB: ev.TAB, glfw.KEY_BACKSPACE: ev.BACKSPACE, glfw.KEY_DELETE: ev.DELETE}
+
+
+class Window:
+    """A GLFW window running an :class:`App` (a :class:`~sintesis.app.viewer.Viewer` draws its scene)."""
+
+    def __init__(self, app: App, samples: int = 0, vsync: bool = True, visible: bool = True):
+        problem = display_problem()
+        if problem:
+            raise ContextError(f"cannot open a window: {problem}; {HELP_HINT}")
+        glfw = self.glfw = _glfw()
+        self.app = app
+        errors: list[str] = []
+        glfw.ERROR_REPORTING = "ignore"
+        glfw.set_error_callback(lambda code, msg: errors.append(msg.decode() if isinstance(msg, bytes) else str(msg)))
+        if not glfw.init():
+            raise ContextError(f"cannot open a window: GLFW could not start ({'; '.join(errors) or 'no reason given'}); "
+                               + HELP_HINT)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
+        glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
+        glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
+        glfw.window_hint(glfw.DOUBLEBUFFER, True)
+        glfw.window_hint(glfw.VISIBLE, visible)
+        w, h = app.size
+        self.win = glfw.create_window(w, h, getattr(app, "window_title", app.title), None, None)
+        if not self.win:
+            glfw.terminate()
+            raise ContextError(f"cannot open a window: no OpenGL 3.3 core context ({'; '.join(errors) or 'unknown'}); "
+                               + HELP_HINT)
+        glfw.make_context_current(self.win)
+        glfw.swap_interval(1 if vsync else 0)
+        import moderngl
+        from ..gl.context import use_context
+        self.ctx = moderngl.create_context(require=330)
+        use_context(self.ctx, "glfw")
+        app.ctx = self.ctx  # display callbacks of a plain App draw with it
+        self._title = None
+        self._settle = 2  # imgui needs a frame or two after input to lay itself out
+        self.renderer = None
+        if hasattr(app, "attach_renderer"):
+            from ..render import Renderer
+            fw, fh = glfw.get_framebuffer_size(self.win)
+            self.renderer = Renderer(fw, fh, samples=samples, ctx=self.ctx)
+            app.attach_renderer(self.renderer)
+        self._init_imgui()
+        self._install_callbacks()
+        fw, fh = glfw.get_framebuffer_size(self.win)
+        app.dispatch_reshape(fw, fh)
+
+    # --- imgui -------------------------------------------------------------
+    def _init_imgui(self) -> None:
+        from imgui_bundle import imgui
+        from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
+        self.imgui = imgui
+        imgui.create_context()
+        imgui.get_io().set_ini_filename("")  # no imgui.ini left in the user's folder
+        self.gui = GlfwRenderer(self.win, attach_callbacks=False)
+        self._menu_opened = False
+
+    # --- input -------------------------------------------------------------
+    def _scale(self, x: float, y: float) -> tuple[int, int]:
+        """Window coordinates → framebuffer pixels (they differ on high-DPI screens)."""
+        ww, wh = self.glfw.get_window_size(self.win)
+        fw, fh = self.glfw.get_framebuffer_size(self.win)
+        return int(x * fw / max(1, ww)), int(y * fh / max(1, wh))
+
+    def _gui_has_input(self) -> bool:
+        return self.app.open_menu is not None
+
+    def _install_callbacks(self) -> None:
+        glfw, app, gui = self.glfw, self.app, self.gui
+        special, control = _special_map(glfw), _control_map(glfw)
+        buttons = {glfw.MOUSE_BUTTON_LEFT: ev.LEFT_BUTTON, glfw.MOUSE_BUTTON_RIGHT: ev.RIGHT_BUTTON,
+                   glfw.MOUSE_BUTTON_MIDDLE: ev.MIDDLE_BUTTON}
+
+        def wake():
+            self._settle = 2
+
+        def on_key(win, key, scancode, action, mods):
+            gui.keyboard_callback(win, key, scancode, action, mods)
+            wake()
+            if action == glfw.RELEASE:
+                return
+            x, y = self._scale(*glfw.get_cursor_pos(win))
+            if key == glfw.KEY_ESCAPE and self._gui_has_input():
+                app.close_menu()  # Esc closes the pop-up first, as GLUT's menus do
+                return
+            if key in special and (special[key] == "F12" or not self._gui_has_input()):
+                app.dispatch_special(special[key], x, y)
+            elif key in control and not self._gui_has_input():
+                app.dispatch_key(control[key], x, y)
+
+        def on_char(win, codepoint):
+            gui.char_callback(win, codepoint)
+            wake()
+            if self._gui_has_input():
+                return
+            x, y = self._scale(*glfw.get_cursor_pos(win))
+            ch = chr(codepoint)
+            if len(ch) == 1:
+                app.dispatch_key(ch, x, y)
+
+        def on_button(win, button, action, mods):
+            gui.mouse_button_callback(win, button, action, mods)
+            wake()
+            if button not in buttons:
+                return
+            if self._gui_has_input():
+                return  # a click in (or outside) the pop-up belongs to it
+            x, y = self._scale(*glfw.get_cursor_pos(win))
+            app.dispatch_mouse(buttons[button], ev.DOWN if action == glfw.PRESS else ev.UP, x, y)
+
+        def on_cursor(win, x, y):
+            gui.mouse_callback(win, x, y)
+            if self._gui_has_input():
+                wake()
+                return
+            app.dispatch_motion(*self._scale(x, y))
+
+        def on_scroll(win, dx, dy):
+            gui.scroll_callback(win, dx, dy)
+            wake()
+            if not self._gui_has_input():
+                x, y = self._scale(*glfw.get_cursor_pos(win))
+                app.dispatch_wheel(dy, x, y)
+
+        def on_fb_size(win, w, h):
+            wake()
+            if w > 0 and h > 0:
+                app.dispatch_reshape(w, h)
+
+        def on_close(win):
+            app.quit()
+
+        def on_refresh(win):
+            app.post_redisplay()
+
+        # Keep references: GLFW holds only weak pointers to ctypes callbacks.
+        self._callbacks = (on_key, on_char, on_button, on_cursor, on_scroll, on_fb_size, on_close, on_refresh)
+        glfw.set_key_callback(self.win, on_key)
+        glfw.set_char_callback(self.win, on_char)
+        glfw.set_mouse_button_callback(self.win, on_button)
+        glfw.set_cursor_pos_callback(self.win, on_cursor)
+        glfw.set_scroll_callback(self.win, on_scroll)
+        glfw.set_framebuffer_size_callback(self.win, on_fb_size)
+        glfw.set_window_close_callback(self.win, on_close)
+        glfw.set_window_refresh_callback(self.win, on_refresh)
+
+    # --- drawing -------------------------------------------------------------
+    def _blit_to_screen(self) -> None:
+        from ..gl import _glcalls as glc
+        gl = glc.lib()
+        src = self.renderer.target.resolve_fbo
+        sw, sh = self.renderer.size
+        fw, fh = self.glfw.get_framebuffer_size(self.win)
+        gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, src.glo)
+        gl.glBindFramebuffer(_GL_DRAW_FRAMEBUFFER, 0)
+        gl.glBlitFramebuffer(0, 0, sw, sh, 0, 0, fw, fh, _GL_COLOR_BUFFER_BIT, _GL_NEAREST)
+        gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, 0)
+
+    def _bind_screen(self) -> tuple[int, int]:
+        fw, fh = self.glfw.get_framebuffer_size(self.win)
+        self.ctx.screen.use()
+        self.ctx.viewport = (0, 0, fw, fh)
+        return fw, fh
+
+    def frame(self) -> None:
+        app, imgui = self.app, self.imgui
+        t0 = _time.perf_counter()
+        if self.renderer is not None:
+            app.needs_redisplay = False
+            app.render()
+            self._blit_to_screen()
+            self._bind_screen()
+            app.display()
+        else:
+            self._bind_screen()
+            app.display()
+        render_s = _time.perf_counter() - t0
+        self._bind_screen()
+        self._drain_errors()
+        self.gui.process_inputs()
+        imgui.new_frame()
+        self._draw_gui()
+        imgui.render()
+        self.gui.render(imgui.get_draw_data())
+        if getattr(app, "screenshot_requested", False):
+            self._save_screenshot()
+        self.glfw.swap_buffers(self.win)
+        if hasattr(app, "fps"):
+            app.fps.frame(render_s)
+        title = getattr(app, "window_title", app.title)
+        if title != self._title:
+            self.glfw.set_window_title(self.win, title)
+            self._title = title
+
+    def _drain_errors(self) -> None:
+        """Report (once) and clear errors left by our drawing, so the overlay's GL calls do not trip on them."""
+        for _ in range(8):
+            err = self.ctx.error
+            if err == "GL_NO_ERROR":
+                return
+            if not getattr(self, "_warned", False):
+                print(f"sintesis view: warning: OpenGL error {err} while drawing the frame", file=sys.stderr)
+                self._warned = True
+
+    def _save_screenshot(self) -> None:
+        from ..images import write_image
+        app = self.app
+        app.screenshot_requested = False
+        import ctypes
+        from ..gl import _glcalls as glc
+        fw, fh = self._bind_screen()
+        # Read the default framebuffer's back buffer directly: moderngl's read selects
+        # GL_COLOR_ATTACHMENT0, which the default framebuffer does not have.
+        buf = np.empty((fh, fw, 3), np.uint8)
+        gl = glc.lib()
+        gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, 0)
+        gl.glPixelStorei(_GL_PACK_ALIGNMENT, 1)
+        gl.glReadPixels(0, 0, fw, fh, _GL_RGB, _GL_UNSIGNED_BYTE, buf.ctypes.data_as(ctypes.c_void_p))
+        write_image(app.screenshot_path, np.ascontiguousarray(buf[::-1]))
+        app.out(f"saved: {app.screenshot_path}")
+
+    def _draw_gui(self) -> None:
+        imgui, app = self.imgui, self.app
+        overlay = imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.always_auto_resize | \
+            imgui.WindowFlags_.no_inputs | imgui.WindowFlags_.no_saved_settings | \
+            imgui.WindowFlags_.no_focus_on_appearing | imgui.WindowFlags_.no_nav
+        if hasattr(app, "status_lines"):
+            imgui.set_next_window_pos(imgui.ImVec2(6, 6))
+            imgui.set_next_window_bg_alpha(0.55)
+            imgui.begin("##status", None, overlay)
+            for line in app.status_lines():
+                imgui.text(line)
+            imgui.end()
+        line = app.param_line() if hasattr(app, "param_line") else ""
+        if line:
+            fw, fh = self.glfw.get_framebuffer_size(self.win)
+            imgui.set_next_window_pos(imgui.ImVec2(6, fh - 6), 0, imgui.ImVec2(0.0, 1.0))
+            imgui.set_next_window_bg_alpha(0.55)
+            imgui.begin("##params", None, overlay)
+            imgui.text(line)
+            imgui.end()
+        if getattr(app, "show_help", False):
+            fw, fh = self.glfw.get_framebuffer_size(self.win)
+            imgui.set_next_window_pos(imgui.ImVec2(fw / 2, fh / 2), 0, imgui.ImVec2(0.5, 0.5))
+            imgui.set_next_window_bg_alpha(0.85)
+            imgui.begin("Keys (F1 to close)", None, imgui.WindowFlags_.always_auto_resize |
+                        imgui.WindowFlags_.no_inputs | imgui.WindowFlags_.no_saved_settings |
+                        imgui.WindowFlags_.no_collapse)
+            if imgui.begin_table("##keys", 2):
+                for k, what in app.help_lines():
+                    imgui.table_next_row()
+                    imgui.table_next_column()
+                    imgui.text(k)
+                    imgui.table_next_column()
+                    imgui.text(what)
+                imgui.end_table()
+            imgui.end()
+        self._draw_menu()
+
+    def _draw_menu(self) -> None:
+        imgui, app = self.imgui, self.app
+        if app.open_menu is None:
+            if self._menu_opened and imgui.begin_popup("##menu"):
+                imgui.close_current_popup()  # closed by the application (Esc, or a choice made elsewhere)
+                imgui.end_popup()
+            self._menu_opened = False
+            return
+        menu, x, y = app.open_menu
+        if not self._menu_opened:
+            # imgui closes pop-ups on a click outside them, and it may see the press that opened
+            # this one a frame late (it spreads a move and a press over two frames): open the
+            # pop-up only once imgui has seen that press, or after a few frames if none comes.
+            b = {ev.LEFT_BUTTON: 0, ev.RIGHT_BUTTON: 1, ev.MIDDLE_BUTTON: 2}.get(app.menu_button, 1)
+            self._menu_wait = getattr(self, "_menu_wait", 0) + 1
+            if not (imgui.is_mouse_down(b) or imgui.is_mouse_released(b) or self._menu_wait > 4):
+                return
+            self._menu_wait = 0
+            ww, _ = self.glfw.get_window_size(self.win)
+            fw, _ = self.glfw.get_framebuffer_size(self.win)
+            k = ww / max(1, fw)  # the app's framebuffer pixels → imgui's window coordinates
+            imgui.set_next_window_pos(imgui.ImVec2(x * k, y * k))
+            imgui.open_popup("##menu")
+            self._menu_opened = True
+        if imgui.begin_popup("##menu"):
+            chosen = self._menu_items(menu)
+            imgui.end_popup()
+            if chosen is not None:
+                app.activate(*chosen)
+                self._menu_opened = False
+        else:
+            app.close_menu()  # closed by a click outside or Esc
+            self._menu_opened = False
+
+    def _menu_items(self, menu: Menu) -> tuple[Menu, Any] | None:
+        imgui = self.imgui
+        chosen = None
+        for e in menu.entries:
+            if e.separator:
+                imgui.separator()
+            elif e.submenu is not None:
+                if imgui.begin_menu(e.label):
+                    sub = self._menu_items(e.submenu)
+                    chosen = chosen or sub
+                    imgui.end_menu()
+            elif imgui.menu_item_simple(e.label):
+                chosen = (menu, e)
+        return chosen
+
+    # --- the loop ------------------------------------------------------------
+    def run(self, max_seconds: float | None = None) -> int:
+        glfw, app = self.glfw, self.app
+        start = _time.monotonic()
+        try:
+            while not app.should_close:
+                if glfw.window_should_close(self.win):
+                    app.quit()
+                    break
+                busy = app.needs_redisplay or app.open_menu is not None or self._settle > 0
+                if busy:
+                    glfw.poll_events()
+                else:
+                    wait = app.seconds_to_next_timer()
+                    glfw.wait_events_timeout(0.25 if wait is None else min(max(wait, 0.001), 0.25))
+                app.tick()
+                if app.should_close:
+                    break
+                if app.needs_redisplay or app.open_menu is not None or self._settle > 0:
+                    self.frame()
+                    self._settle = max(0, self._settle - 1)
+                if max_seconds is not None and _time.monotonic() - start > max_seconds:
+                    break
+        finally:
+            self.close()
+        return 0
+
+    def close(self) -> None:
+        if getattr(self, "win", None) is None:
+            return
+        try:
+            self.gui.shutdown()
+        except Exception:
+            pass  # the context is going away with the window anyway
+        if self.renderer is not None:
+            self.renderer.release()
+            self.renderer = None
+        self.glfw.destroy_window(self.win)
+        self.win = None
+        self.glfw.terminate()
+
+
+def run(app: App, samples: int = 0, max_seconds: float | None = None) -> int:
+    """Open a window for ``app`` and run its event loop until it quits (glutMainLoop)."""
+    return Window(app, samples=samples).run(max_seconds=max_seconds)

@@ -1,0 +1,38 @@
+"""``sintesis view``: a scene file in an interactive window (chapter 10)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ._args import size
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("view", help="open a scene file in an interactive window (F1 in the window lists the keys)")
+    p.add_argument("scene", type=Path, help="scene file (TOML)")
+    p.add_argument("--size", type=size, help="window WIDTHxHEIGHT (default: the scene's [render] size)")
+    p.add_argument("--samples", type=int, help="multisample count (default: the scene's)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a scene parameter or key (repeatable), e.g. --set crane.turn=30")
+    p.add_argument("--allow-outside", action="store_true",
+                   help="let the scene refer to files outside its folder")
+    p.add_argument("--screenshot", type=Path, default=Path("sintesis-view.png"),
+                   help="where F12 saves the window's image (default sintesis-view.png)")
+    p.add_argument("--max-seconds", type=float, help="close the window after this many seconds (for scripts)")
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from ..app.viewer import Viewer
+    from ..app.window import Window
+    from ..errors import ParameterError
+    from ..scene import load_scene
+    scene = load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+    w, h = args.size or scene.size
+    samples = scene.samples if args.samples is None else args.samples
+    if samples < 0:
+        raise ParameterError(f"--samples must be ≥ 0, got {samples}")
+    viewer = Viewer(scene, w, h, screenshot=args.screenshot)  # checks the scene's keys and menu first
+    window = Window(viewer, samples=samples)
+    print(f"viewing {args.scene} ({w}x{h}); F1 for keys, Esc to quit", flush=True)
+    return window.run(max_seconds=args.max_seconds)
