@@ -182,6 +182,7 @@ def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: b
 
 
 def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = False) -> Scene:
+    """A :class:`Scene` from an already parsed scene-file table (as ``tomllib`` returns it); ``path`` names it in errors."""
     path = Path(path)
     try:
         doc = SceneFile.model_validate(raw)

@@ -146,9 +146,10 @@ class Scene:
         items: list[DrawItem] = []
         counter = [0]
 
-        def visit(node: Node, parent: np.ndarray, prefix: str) -> None:
+        def visit(node: Node, parent: np.ndarray | None, prefix: str) -> None:
             path = f"{prefix}/{node.name}" if prefix else (node.name or f"object{counter[0] + 1}")
-            world = parent @ node.local_matrix(env)
+            local = node.local_matrix(env)
+            world = local if parent is None else parent @ local
             counter[0] += 1
             ident = counter[0]
             if not node.is_visible(env):
@@ -158,12 +159,13 @@ class Scene:
                 for key, spec in MATERIAL_HOOKS.items():
                     if key in mat.features:
                         mat = _hook(spec)(mat, env)
-                items.append(DrawItem(path, node.mesh, world.astype(np.float32), mat, node, ident))
+                items.append(DrawItem(path, node.mesh, world if world.dtype == np.float32 else
+                                      world.astype(np.float32), mat, node, ident))
             for c in node.children:
                 visit(c, world, path)
 
         for n in self.nodes:
-            visit(n, np.eye(4), "")
+            visit(n, None, "")
         return items
 
     def bounds(self, time: float = 0.0, items: list[DrawItem] | None = None) -> tuple[np.ndarray, np.ndarray]:

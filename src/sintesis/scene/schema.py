@@ -12,6 +12,8 @@ from typing import Annotated, Any, Literal, Optional, Union
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from ..animation.sections import AnimateSection, AnimationSection, ParticleSection  # chapter 12
+from ..passes.sections import (BumpSection, DisplacementSection, EnvironmentSection, LatticeSection,  # ch. 7–8
+                               MirrorSection, ShadowSection, SkyboxSection, SolidTextureSection)
 
 Number = Union[float, str]  # a number or an expression
 Vec3 = list[float]
@@ -39,6 +41,7 @@ class RenderSection(_Strict):
     samples: int = Field(0, ge=0, le=32)
     post: list[Union[str, dict[str, Any]]] = []
     output: Literal["linear", "srgb"] = "linear"
+    transparency: Literal["sorted", "weighted"] = "sorted"  # weighted: order-independent (passes/oit.py)
 
     @field_validator("size")
     @classmethod
@@ -147,6 +150,11 @@ class ObjectSection(_Strict):
     visible: Union[bool, str] = True
     pickable: bool = True
     animate: Optional[AnimateSection] = None  # shader animation (chapter 12)
+    environment: Union[bool, str, EnvironmentSection, None] = None  # chapter 8 (passes/sections.py)
+    lattice: Optional[LatticeSection] = None
+    solid_texture: Optional[SolidTextureSection] = None
+    bump: Optional[BumpSection] = None
+    displacement: Optional[DisplacementSection] = None
 
     _c = field_validator("color")(_fixed(3, "color"))
 
@@ -173,11 +181,11 @@ class ObjectSection(_Strict):
 # Top-level sections that belong to a technique module rather than the core
 # (e.g. "mirrors", "shadows", "particles"): the loader copies each non-empty
 # one into ``Scene.extras`` unchanged, and that module validates and uses it.
-EXTRA_SECTIONS: tuple[str, ...] = ("animation", "particles")
+EXTRA_SECTIONS: tuple[str, ...] = ("animation", "particles", "mirrors", "shadows", "skybox")
 
 # Object keys that belong to technique modules (e.g. "lattice", "bump",
 # "animate"): copied into ``Node.features`` / ``Material.features``.
-OBJECT_FEATURES: tuple[str, ...] = ("animate",)
+OBJECT_FEATURES: tuple[str, ...] = ("animate", "environment", "lattice", "solid_texture", "bump", "displacement")
 
 
 class SceneFile(_Strict):
@@ -191,3 +199,6 @@ class SceneFile(_Strict):
     menu: list[dict[str, Any]] = []
     animation: Optional[AnimationSection] = None  # keyframes, paths, camera path (chapter 12)
     particles: list[ParticleSection] = []  # GPU particle systems (section 12.3)
+    mirrors: list[MirrorSection] = []  # planar reflections (section 7.2)
+    shadows: Optional[ShadowSection] = None  # projective shadows or a shadow map (section 7.3)
+    skybox: Union[str, SkyboxSection, None] = None  # a cube map around the scene (section 8.1)
