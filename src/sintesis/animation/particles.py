@@ -200,7 +200,7 @@ class ParticleSystem:
         self.position = np.ascontiguousarray(self.position, dtype=np.float32).reshape(-1, 3)
         n = len(self.position)
         if not 1 <= n <= limit("PARTICLES"):
-            raise ParameterError(f"{label}: {n:,} particles; expected 1 to {limit("PARTICLES"):,} (SINTESIS_MAX_PARTICLES)")
+            raise ParameterError(f"{label}: {n:,} particles; expected 1 to {limit('PARTICLES'):,} (SINTESIS_MAX_PARTICLES)")
         self.velocity = np.ascontiguousarray(self.velocity, dtype=np.float32).reshape(-1, 3)
         self.birth = np.ascontiguousarray(self.birth, dtype=np.float32).reshape(-1)
         self.lifetime = np.ascontiguousarray(self.lifetime, dtype=np.float32).reshape(-1)
