@@ -131,6 +131,11 @@ class Mesh:
         attrs = dict(self.attributes, normal=vn)
         return Mesh(attrs, self.indices, self.mode, self.name, self.restart)
 
+    def with_tangents(self) -> "Mesh":
+        """A copy with per-vertex tangents (N, 4) from the texture coordinates (bump mapping, section 8.4)."""
+        from .tangents import with_tangents
+        return with_tangents(self)
+
     def with_flat_normals(self) -> "Mesh":
         """Unshared vertices, each carrying its face's normal (flat shading)."""
         t = self.triangles().reshape(-1)

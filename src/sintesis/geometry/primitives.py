@@ -166,6 +166,7 @@ def register_primitive(name: str, factory: Callable[..., Mesh]) -> None:
 
 
 def make_primitive(name: str, **params) -> Mesh:
+    """A primitive mesh by name (``cube``, ``sphere``, ``torus``, …, ``teapot``) with its parameters."""
     if name not in PRIMITIVES:
         _load_plugins()
     if name not in PRIMITIVES:

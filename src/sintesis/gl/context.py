@@ -71,6 +71,7 @@ def use_context(ctx: moderngl.Context, backend: str = "external") -> None:
 
 
 def backend() -> str | None:
+    """How the shared context was made (e.g. the EGL device), or None before it exists."""
     return _backend
 
 
@@ -102,6 +103,7 @@ def info(ctx: moderngl.Context | None = None) -> dict:
 
 
 def is_llvmpipe(ctx: moderngl.Context | None = None) -> bool:
+    """Whether the renderer is Mesa's llvmpipe (where reference images are compared)."""
     return "llvmpipe" in (ctx or get_context()).info["GL_RENDERER"]
 
 

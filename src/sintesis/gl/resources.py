@@ -25,6 +25,8 @@ MODES = {
 
 
 class GpuMesh:
+    """A :class:`~sintesis.geometry.Mesh` in buffer objects (Listing 2.2), with one VAO per program."""
+
     def __init__(self, ctx: moderngl.Context, mesh: Mesh):
         self.ctx, self.mode, self.restart = ctx, MODES[mesh.mode], mesh.restart
         self.buffers = {k: ctx.buffer(np.ascontiguousarray(v, dtype="f4").tobytes()) for k, v in mesh.attributes.items()}

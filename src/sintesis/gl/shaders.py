@@ -122,6 +122,7 @@ def map_log(log: str, src: Source) -> str:
 
 
 def stage_paths(name: str, search: Iterable[Path] = (SHADER_DIR,)) -> dict[str, Path]:
+    """The ``NAME.vert.glsl``, ``NAME.frag.glsl`` (and optional stages) files of a program, by stage."""
     stages = {}
     for key, suffix in STAGES.items():
         for d in search:
@@ -233,6 +234,7 @@ class ShaderLibrary:
 
 def compile_sources(ctx: moderngl.Context, sources: Mapping[str, Source], name: str,
                     varyings: tuple[str, ...] = ()) -> Program:
+    """Compile and link preprocessed sources; errors become :class:`ShaderError` at the original file:line."""
     try:
         glprog = ctx.program(**{k: s.text for k, s in sources.items()}, varyings=varyings or ())
     except moderngl.Error as exc:

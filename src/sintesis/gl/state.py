@@ -86,7 +86,10 @@ def primitive_restart(enabled: bool, index: int = 0xFFFFFFFF) -> None:
 
 def _set_color_mask(fbo: moderngl.Framebuffer, write: bool) -> None:
     """moderngl wants one RGBA mask per colour attachment when there are several."""
-    n = len(getattr(fbo, "color_attachments", ()) or ())
+    attachments = getattr(fbo, "color_attachments", None)
+    n = len(attachments or ())
+    if attachments is not None and n == 0:
+        return  # depth-only framebuffer (a shadow map): no colour to mask
     fbo.color_mask = ((write,) * 4,) * n if n > 1 else (write,) * 4
 
 

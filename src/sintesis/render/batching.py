@@ -28,7 +28,18 @@ def material_key(m) -> tuple:
     return (m.shading, m.color, m.ka, m.kd, m.ks, m.shininess, m.alpha, m.blend, m.double_sided,
             m.vertex_colors, m.wireframe, tuple(id(t.get("texture", t)) if isinstance(t, dict) else id(t)
                                                  for t in m.textures),
-            repr(sorted(m.features.items())))
+            tuple((k, _feature_key(v)) for k, v in sorted(m.features.items())))
+
+
+def _feature_key(v):
+    """Scalars and strings by value; arrays, textures and other objects by identity (never by their repr)."""
+    if isinstance(v, (str, int, float, bool, type(None))):
+        return v
+    if isinstance(v, (tuple, list)):
+        return tuple(_feature_key(x) for x in v)
+    if isinstance(v, dict):
+        return tuple((k, _feature_key(x)) for k, x in sorted(v.items(), key=lambda kv: str(kv[0])))
+    return ("id", id(v))
 
 
 def normal_matrices(mv: np.ndarray) -> np.ndarray:
@@ -59,16 +70,22 @@ def draw_batched(renderer, items: list[DrawItem], frame, pre: np.ndarray | None 
         extra: dict[str, Any] = dict(state)
         if first.material.wireframe is not None:
             extra.setdefault("polygon_offset", (1.0, 1.0))  # the overlay's lines win the depth test
-        if len(idx) < MIN_INSTANCES:
+        # Objects a technique draws with its own program (FEATURE_PROGRAMS, e.g. chapter 12's animate) go one by one.
+        if len(idx) < MIN_INSTANCES or _has_feature_program(first.material):
             for i in idx:
                 renderer.draw_item(items[i], frame, model=models[i].astype(np.float32), **extra)
             continue
         _draw_instanced(renderer, first, models[idx], frame, mirrored, extra)
 
 
+def _has_feature_program(material) -> bool:
+    from .renderer import FEATURE_PROGRAMS
+    return bool(material.features) and any(k in material.features for k in FEATURE_PROGRAMS)
+
+
 def _draw_instanced(renderer, item: DrawItem, models: np.ndarray, frame, mirrored: bool, state: dict) -> None:
     from ..gl.state import gl_state
-    prog = renderer.material_program(item, {"INSTANCED": True})
+    prog = renderer.material_program(item, {"INSTANCED": True}, frame)
     n = len(models)
     mv = np.asarray(frame.view, dtype=np.float64) @ models
     data = np.empty((n, 25), dtype=np.float32)

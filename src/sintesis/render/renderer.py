@@ -1,11 +1,14 @@
 """The renderer: one path from a scene to pixels.
 
-For each view: clear, then the passes in order — opaque objects, transparent
-objects back to front (Listing 7.1), wireframe overlays — into the
-renderer's own :class:`~sintesis.gl.target.RenderTarget` (colour + depth +
-stencil, optionally multisampled), then resolve and read back. Techniques of
-later chapters are passes too: they receive a :class:`Frame` and call
-:meth:`Renderer.draw_item` with the state they need.
+For each view: clear, then the passes in order — the scene passes of the
+scene's sections (skybox, shadows, mirrors: :data:`SCENE_PASS_ORDER`), the
+opaque objects, the transparent ones (sorted back to front, Listing 7.1, or
+weighted blended), the late passes (particles), wireframe overlays — into
+the renderer's own :class:`~sintesis.gl.target.RenderTarget` (colour + depth
++ stencil, optionally multisampled), then resolve and read back. Techniques
+of later chapters are passes too: they receive a :class:`Frame` and call
+:meth:`Renderer.draw_item` with the state they need; material features
+(:data:`MATERIAL_FEATURES`) add ``#define`` blocks to an object's own program.
 """
 
 from __future__ import annotations
@@ -358,6 +361,7 @@ class Renderer:
             for key, mod in MATERIAL_FEATURES.items():  # chapter 8's lattice, solid textures, bump, …
                 if key in m.features:
                     _hook(mod).bind(self, prog, item, frame)
+        prog.set_if_present("clip_plane", (0.0, 0.0, 0.0, 0.0))  # nothing clipped, unless a mirror's pass says
         for k, v in frame.data.get("uniforms", {}).items():  # frame-wide: a shadow map, a mirror's clip plane
             prog.set_if_present(k, v)
 

@@ -1,5 +1,11 @@
 #include "common/output.glsl"
 #include "common/texturing.glsl"
+#ifdef LATTICE
+#include "materials/features/lattice.glsl"
+#endif
+#ifdef OIT_PASS
+#include "passes/oit_output.glsl"
+#endif
 
 #ifdef FLAT
 flat in vec3 v_color;
@@ -13,5 +19,11 @@ uniform float alpha;
 out vec4 frag_color;
 
 void main() {
+#ifdef LATTICE
+    lattice_discard(v_texcoord);  // Listing 8.3
+#endif
     frag_color = encode_output(vec4(v_color * texture_color(v_texcoord), alpha));
+#ifdef OIT_PASS
+    frag_color = oit_output(frag_color);
+#endif
 }

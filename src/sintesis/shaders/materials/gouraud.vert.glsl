@@ -4,6 +4,7 @@
 #include "common/texturing.glsl"
 
 #include "common/instancing.glsl"
+#include "passes/clip_plane.glsl"
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -22,7 +23,9 @@ out vec3 v_color;
 out vec2 v_texcoord;
 
 void main() {
-    vec4 P = view * MODEL * vec4(in_position, 1.0);
+    vec4 W = MODEL * vec4(in_position, 1.0);
+    apply_clip_plane(W);
+    vec4 P = view * W;
     vec3 N = normalize(NORMAL_MATRIX * in_normal);
     vec3 V = view_vector(P.xyz);
     vec3 kd = use_vertex_color ? in_color.rgb : material.kd;

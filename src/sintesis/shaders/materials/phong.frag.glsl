@@ -1,6 +1,31 @@
 #include "common/phong.glsl"
 #include "common/output.glsl"
 #include "common/texturing.glsl"
+// Techniques of chapters 7–8, each selected by a #define (passes/ and materials/features/).
+#ifdef LATTICE
+#include "materials/features/lattice.glsl"
+#endif
+#ifdef SOLID_TEXTURE
+#include "materials/features/solid.glsl"
+in vec3 v_object;
+#endif
+#ifdef BUMP
+#include "materials/features/bump.glsl"
+in vec3 v_tangent;
+in float v_handedness;
+#endif
+#ifdef DISPLACEMENT
+#include "materials/features/displaced_normal.glsl"
+#endif
+#ifdef ENVIRONMENT
+#include "materials/features/environment.glsl"
+#endif
+#ifdef SHADOW_MAP
+#include "passes/shadow_sampling.glsl"
+#endif
+#ifdef OIT_PASS
+#include "passes/oit_output.glsl"
+#endif
 
 in vec3 v_normal;
 in vec3 v_position;
@@ -14,9 +39,31 @@ uniform float alpha;
 out vec4 frag_color;
 
 void main() {
+#ifdef LATTICE
+    lattice_discard(v_texcoord);  // Listing 8.3
+#endif
     vec3 N = normalize(v_normal);
+#ifdef DISPLACEMENT
+    N = displaced_normal(v_position, N);
+#endif
     if (double_sided && !gl_FrontFacing) N = -N;  // light the back of an open surface
+#ifdef BUMP
+    N = bump_normal(N, v_tangent, v_handedness, v_texcoord);
+#endif
     vec3 V = view_vector(v_position);
     vec3 kd = (use_vertex_color ? v_color : material.kd) * texture_color(v_texcoord);
-    frag_color = encode_output(vec4(phong(N, V, v_position, kd), alpha));
+#ifdef SOLID_TEXTURE
+    kd *= solid_color(v_object);
+#endif
+    vec3 c = phong(N, V, v_position, kd);
+#ifdef SHADOW_MAP
+    c -= (1.0 - shadow_visibility(v_position)) * direct_light(shadow_light, N, V, v_position, kd);
+#endif
+#ifdef ENVIRONMENT
+    c = mix(c, environment_color(N, v_position), environment_amount);
+#endif
+    frag_color = encode_output(vec4(c, alpha));
+#ifdef OIT_PASS
+    frag_color = oit_output(frag_color);
+#endif
 }

@@ -2,6 +2,10 @@
 #include "common/texturing.glsl"
 
 #include "common/instancing.glsl"
+#include "passes/clip_plane.glsl"
+#ifdef DISPLACEMENT
+#include "materials/features/displacement.glsl"
+#endif
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -15,12 +19,33 @@ out vec3 v_normal;
 out vec3 v_position;
 out vec3 v_color;
 out vec2 v_texcoord;
+#ifdef SOLID_TEXTURE
+out vec3 v_object;     // object-space position: the solid texture's coordinates (Listing 8.4)
+#endif
+#ifdef BUMP
+in vec4 in_tangent;    // xyz: direction of +s, w: handedness (geometry/tangents.py)
+out vec3 v_tangent;
+out float v_handedness;
+#endif
 
 void main() {
-    vec4 P = view * MODEL * vec4(in_position, 1.0);
+    vec3 p = in_position;
+#ifdef DISPLACEMENT
+    p = displace(p, in_normal, in_texcoord);  // section 8.5: along the normal, by the map
+#endif
+    vec4 W = MODEL * vec4(p, 1.0);
+    apply_clip_plane(W);
+    vec4 P = view * W;
     v_position = P.xyz;
     v_normal = NORMAL_MATRIX * in_normal;
     v_color = in_color.rgb;
     v_texcoord = texcoord_transform(in_texcoord, in_position);
+#ifdef SOLID_TEXTURE
+    v_object = p;
+#endif
+#ifdef BUMP
+    v_tangent = mat3(view * MODEL) * in_tangent.xyz;
+    v_handedness = determinant(mat3(MODEL)) < 0.0 ? -in_tangent.w : in_tangent.w;  // a mirror flips it
+#endif
     gl_Position = projection * P;
 }

@@ -4,6 +4,7 @@
 #include "common/texturing.glsl"
 
 #include "common/instancing.glsl"
+#include "passes/clip_plane.glsl"
 
 in vec3 in_position;
 in vec4 in_color;
@@ -17,10 +18,18 @@ uniform float point_size;
 
 out vec4 v_color;
 out vec2 v_texcoord;
+#ifdef SOLID_TEXTURE
+out vec3 v_object;  // object-space position: the solid texture's coordinates (Listing 8.4)
+#endif
 
 void main() {
     v_color = use_vertex_color ? vec4(in_color.rgb, in_color.a * color.a) : color;
     v_texcoord = texcoord_transform(in_texcoord, in_position);
     gl_PointSize = point_size;
-    gl_Position = projection * view * MODEL * vec4(in_position, 1.0);
+#ifdef SOLID_TEXTURE
+    v_object = in_position;
+#endif
+    vec4 W = MODEL * vec4(in_position, 1.0);
+    apply_clip_plane(W);
+    gl_Position = projection * view * W;
 }

@@ -1,0 +1,108 @@
+"""Chapter 8: advanced textures — cube maps and a skybox, lattices, solid textures, bump and displacement.
+
+The cube map of ``examples/scenes/cubemap/`` (six 64-pixel faces) was made by
+:func:`sky_cubemap`: ``write_cubemap(sky_cubemap(64), folder)``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from . import entry, render_file, scene_path
+from .compose import tile
+
+FACE_FILES = ("posx", "negx", "posy", "negy", "posz", "negz")  # GL order +X, −X, +Y, −Y, +Z, −Z
+TOWER_COLOURS = ((0.85, 0.2, 0.15), (0.95, 0.8, 0.2), (0.2, 0.35, 0.85), (0.92, 0.92, 0.92), (0.6, 0.2, 0.7),
+                 (0.15, 0.6, 0.6))
+
+
+def sky(directions: np.ndarray) -> np.ndarray:
+    """A procedural environment: a sky with a sun, a checkered ground, six coloured towers on the horizon."""
+    d = directions / np.linalg.norm(directions, axis=-1, keepdims=True)
+    y = d[..., 1]
+    horizon, zenith = np.array([0.88, 0.91, 0.95]), np.array([0.22, 0.42, 0.85])
+    out = horizon + (zenith - horizon) * np.sqrt(np.clip(y, 0, 1))[..., None]
+    sun = np.array([0.5, 0.55, -0.67])
+    sun /= np.linalg.norm(sun)
+    glow = np.clip(d @ sun, 0, 1)[..., None]
+    out = out + np.array([1.0, 0.85, 0.55]) * (3.0 * glow ** 300 + 0.25 * glow ** 8)
+    t = -1.0 / np.minimum(y, -1e-3)                        # where the ray meets the ground y = −1
+    check = (np.floor(d[..., 0] * t) + np.floor(d[..., 2] * t)) % 2
+    ground = np.array([0.55, 0.42, 0.30]) + (np.array([0.30, 0.50, 0.28]) - np.array([0.55, 0.42, 0.30])) * check[..., None]
+    haze = np.exp(-np.abs(y) * 6)[..., None]
+    ground = ground * (1 - haze) + 0.8 * horizon * haze
+    out = np.where((y < 0)[..., None], ground, out)
+    azimuth = np.arctan2(d[..., 0], -d[..., 2])
+    for k, c in enumerate(TOWER_COLOURS):
+        a0 = -np.pi + (k + 0.5) * 2 * np.pi / len(TOWER_COLOURS)
+        off = np.angle(np.exp(1j * (azimuth - a0)))
+        tower = (np.abs(off) < 0.13) & (y > -0.02) & (y < 0.18 + 0.1 * (k % 2))
+        out[tower] = c
+    return np.clip(out, 0, 1)
+
+
+def sky_cubemap(size: int = 64):
+    """Six ``size``-pixel uint8 faces of :func:`sky`."""
+    from ..images import to_uint8
+    from ..textures import CubeMap, cubemap_from_function
+    return CubeMap(to_uint8(cubemap_from_function(size, sky).faces), name="procedural sky")
+
+
+def write_cubemap(cube, folder: Path) -> None:
+    """The faces as posx.png … negz.png (what :func:`sintesis.textures.load_cubemap` reads)."""
+    from ..images import write_image
+    folder.mkdir(parents=True, exist_ok=True)
+    for face, name in zip(cube.faces, FACE_FILES):
+        write_image(folder / f"{name}.png", face)
+
+
+@entry("figure-8.1", "A cube map unfolded, and a teapot reflecting it inside its skybox (figure 8.1)",
+       spec=("C8.1",), chapter=8, source="Figure 8.1, Listings 8.1, 8.2")
+def figure_8_1() -> np.ndarray:
+    from ..textures import load_cubemap, unfold_cubemap
+    cube = load_cubemap(scene_path("cubemap"))
+    cross = unfold_cubemap(cube, background=255)[..., :3]                      # 192 × 256
+    scene = render_file("ch8_environment.toml", size=(192, 192))
+    return tile([cross, scene], ["the six faces", "environment map + skybox"])
+
+
+@entry("figure-8.2", "Lattices with discard (figure 8.2)", spec=("C8.2",), chapter=8,
+       source="Figure 8.2, Listing 8.3")
+def figure_8_2() -> np.ndarray:
+    cases = [((16, 8), (0.25, 0.25)), ((8, 4), (0.1, 0.5)), ((24, 1), (0.3, 0.0))]
+    imgs = [render_file("ch8_lattice.toml", sets=(f"objects.0.lattice.repeat=[{r[0]}, {r[1]}]",
+                                                  f"objects.0.lattice.size=[{s[0]}, {s[1]}]")) for r, s in cases]
+    return tile(imgs, [f"{r[0]}×{r[1]}, size {s[0]}, {s[1]}" for r, s in cases])
+
+
+@entry("figure-8.3-8.4", "Solid textures from a 3D noise texture: wood and marble (figures 8.3, 8.4)",
+       spec=("C8.3",), chapter=8, source="Figures 8.3, 8.4, Listing 8.4")
+def figure_8_3_8_4() -> np.ndarray:
+    wood = render_file("ch8_solid.toml")
+    marble = render_file("ch8_solid.toml", sets=('objects.0.solid_texture.kind="marble"',
+                                                 "objects.0.solid_texture.s1=0.35", "objects.0.solid_texture.s2=2.5"))
+    noise = render_file("ch8_solid.toml", sets=('objects.0.solid_texture.kind="noise"',
+                                                "objects.0.solid_texture.s1=2.0", "objects.0.solid_texture.s2=1.2"))
+    return tile([wood, marble, noise], ["wood", "marble", "noise (S1 = 2)"])
+
+
+@entry("figure-8.5-8.6", "Bump mapping by algorithm, by noise and by a normal map (figures 8.5, 8.6)",
+       spec=("C8.4",), chapter=8, source="Figures 8.5, 8.6, section 8.4")
+def figure_8_5_8_6() -> np.ndarray:
+    plain = render_file("ch8_bump.toml", sets=("objects.0.bump.strength=0",))
+    bumps = render_file("ch8_bump.toml")
+    noise = render_file("ch8_bump.toml", sets=('objects.0.bump.kind="noise"', "objects.0.bump.strength=0.5",
+                                               "objects.0.bump.repeat=[2, 1]"))
+    normal_map = render_file("ch8_bump.toml", sets=('objects.0.bump.kind="normal_map"', "objects.0.bump.repeat=[3, 2]"))
+    return tile([plain, bumps, noise, normal_map], ["no bump", "algorithm", "noise", "normal map"], cols=4)
+
+
+@entry("figure-8.7", "Displacement mapping on a tessellated plane (figure 8.7)", spec=("C8.5",), chapter=8,
+       source="Figure 8.7, section 8.5")
+def figure_8_7() -> np.ndarray:
+    flat = render_file("ch8_displacement.toml", sets=("objects.0.displacement.amount=0",))
+    moved = render_file("ch8_displacement.toml")
+    return tile([flat, moved], ["amount = 0", "amount = 0.45"])
+
