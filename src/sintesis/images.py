@@ -31,6 +31,8 @@ def read_image(path: str | Path, width: int | None = None, height: int | None = 
     if p.suffix.lower() == ".rgb":
         if width is None or height is None:
             raise ImageError(f"{p}: a raw .rgb file needs its width and height")
+        if not (isinstance(width, int) and isinstance(height, int)) or width < 1 or height < 1:
+            raise ImageError(f"{p}: raw .rgb width and height must be positive integers, got {width!r}×{height!r}")
         data = p.read_bytes()
         if width * height > limit("IMAGE_PIXELS"):
             raise ImageError(f"{p}: {width}×{height} is over the image limit of {limit('IMAGE_PIXELS')} pixels "
@@ -62,6 +64,7 @@ def read_image(path: str | Path, width: int | None = None, height: int | None = 
 
 
 def convert_channels(a: np.ndarray, channels: int) -> np.ndarray:
+    """An (H, W, C) uint8 image with 1, 3 or 4 channels (grey by Rec. 709 luma; alpha 255 when added)."""
     c = a.shape[2]
     if c == channels:
         return a
@@ -77,6 +80,7 @@ def convert_channels(a: np.ndarray, channels: int) -> np.ndarray:
 
 
 def to_uint8(image: np.ndarray) -> np.ndarray:
+    """uint8 as is; floats clipped to [0, 1] and scaled to 0..255."""
     a = np.asarray(image)
     if a.dtype == np.uint8:
         return a
