@@ -5,12 +5,12 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 export SINTESIS_CACHE ?= $(CURDIR)/.cache
 
-.PHONY: demo test bench fuzz soak clean venv system
+.PHONY: demo test bench fuzz soak clean venv system docs wheel-check book-map
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[all,test]'
+	$(PY) -m pip install -q -e '.[all,test,docs]'
 	touch $(STAMP)
 
 venv: $(STAMP)
@@ -31,7 +31,13 @@ demo: $(STAMP)
 test: $(STAMP) system
 	$(PY) -m pytest -q -n 2
 
-bench: $(STAMP)
+# pyrender pins PyOpenGL==3.1.0; its EGL path and the viewer need a newer one, so it is put back after.
+$(VENV)/.bench-installed: $(STAMP) pyproject.toml
+	$(PY) -m pip install -q -e '.[all,test,bench]'
+	$(PY) -m pip install -q 'PyOpenGL>=3.1.9'
+	touch $@
+
+bench: $(VENV)/.bench-installed
 	$(PY) benchmarks/run.py
 
 # The full fuzz campaign: 10,000 generated or mutated inputs per loader (the normal suite runs a fixed sample).
@@ -42,5 +48,18 @@ fuzz: $(STAMP)
 soak: $(STAMP)
 	$(PY) -m pytest -q -m slow tests/gl/test_soak.py
 
+# The documentation site, strict (a broken link, a missing image or an undocumented public name fails it).
+docs: $(STAMP)
+	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs build --strict -d site
+	@echo "documentation written to site/ (open site/index.html)"
+
+# Build the sdist and the wheel, install the wheel in a fresh venv and smoke-test it (a few minutes).
+wheel-check: $(STAMP)
+	$(PY) -m pytest -q -m slow tests/unit/test_wheel.py
+
+# Regenerate docs/book_map.toml from the book, SPEC.md, FEATURES.md and the sources' citations.
+book-map: $(STAMP)
+	$(PY) docs/gen_book_map.py
+
 clean:
-	rm -rf $(VENV) out .cache build dist *.egg-info src/*.egg-info
+	rm -rf $(VENV) out .cache build dist site *.egg-info src/*.egg-info

@@ -29,6 +29,7 @@ def _vec3(v: ArrayLike, name: str) -> np.ndarray:
 
 
 def identity() -> np.ndarray:
+    """The 4×4 identity matrix (float32)."""
     return np.eye(4, dtype=np.float32)
 
 

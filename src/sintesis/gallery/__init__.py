@@ -63,7 +63,8 @@ def entries() -> list[Entry]:
 
 
 def examples_dir() -> Path:
-    """The ``examples/`` folder of the source tree (scenes, meshes, textures)."""
+    """The example scenes, meshes and textures: the copy installed with the package (``sintesis/examples/``,
+    put in the wheel by ``setup.py``), else the ``examples/`` folder of the source tree."""
     here = Path(__file__).resolve()
     for parent in here.parents:
         cand = parent / "examples" / "scenes"
@@ -73,6 +74,7 @@ def examples_dir() -> Path:
 
 
 def scene_path(name: str) -> Path:
+    """The path of ``examples/scenes/NAME``."""
     return examples_dir() / "scenes" / name
 
 
