@@ -18,6 +18,9 @@ from .limits import limit
 
 
 
+_FORMATS = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG", ".bmp": "BMP", ".tif": "TIFF", ".tiff": "TIFF"}
+
+
 def read_image(path: str | Path, width: int | None = None, height: int | None = None,
                channels: int | None = None) -> np.ndarray:
     """Read an image file to a uint8 array (H, W, C).
@@ -106,7 +109,8 @@ def write_image(path: str | Path, image: np.ndarray) -> Path:
                 a = a[..., :3]
             im = Image.fromarray(a[..., 0] if a.shape[2] == 1 else a)
             try:
-                fmt = Image.registered_extensions().get(p.suffix.lower())
+                # The common formats without Image.init(), which loads every Pillow plugin.
+                fmt = _FORMATS.get(p.suffix.lower()) or Image.registered_extensions().get(p.suffix.lower())
                 if fmt is None:
                     raise ImageError(f"{p}: unknown image format {p.suffix!r} (use .png, .jpg, .bmp, .tif or .rgb)")
                 im.save(tmp, format=fmt)
