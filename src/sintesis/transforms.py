@@ -185,17 +185,16 @@ def normal_matrix(m: ArrayLike) -> np.ndarray:
     sign of det is removed so a mirrored model (Exercise 3.1) keeps its
     normals pointing out.
     """
-    a = np.asarray(m, dtype=np.float64)[:3, :3]
-    # The cofactor matrix; adj(A) = cof(A)ᵀ, so transpose(adj(A)) = cof(A).
-    cof = np.empty((3, 3))
-    cof[0] = np.cross(a[1], a[2])
-    cof[1] = np.cross(a[2], a[0])
-    cof[2] = np.cross(a[0], a[1])
-    # cof = det(A)·A⁻ᵀ: for a mirroring matrix (det < 0) that would turn the
-    # normals inwards, so take the sign of det out (the length is normalised later).
-    if np.linalg.det(a) < 0:
-        cof = -cof
-    return cof.astype(np.float32)
+    (a, b, c), (d, e, f), (g, h, i) = np.asarray(m, dtype=np.float64)[:3, :3].tolist()
+    # The cofactor matrix, written out: cof = det(A)·A⁻ᵀ (np.cross costs ~15 µs a call here).
+    cof = [[e * i - f * h, f * g - d * i, d * h - e * g],
+           [c * h - b * i, a * i - c * g, b * g - a * h],
+           [b * f - c * e, c * d - a * f, a * e - b * d]]
+    # For a mirroring matrix (det < 0) that would turn the normals inwards,
+    # so take the sign of det out (the length is normalised later).
+    if a * cof[0][0] + b * cof[0][1] + c * cof[0][2] < 0:
+        cof = [[-x for x in row] for row in cof]
+    return np.array(cof, dtype=np.float32)
 
 
 def mirror(point: ArrayLike, normal: ArrayLike) -> np.ndarray:

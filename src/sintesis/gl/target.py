@@ -143,15 +143,24 @@ class RenderTarget:
         """Resolve and read back RGBA: (height, width, 4), first row = top of the image."""
         self.resolve()
         dtype = np.uint8 if self.dtype == "f1" else np.float32
-        raw = self.resolve_fbo.read(components=4, dtype=self.dtype, alignment=1)
-        return np.frombuffer(raw, dtype=dtype).reshape(self.size[1], self.size[0], 4)[::-1].copy()
+        staging = self._staging("color", (self.size[1], self.size[0], 4), dtype)
+        self.resolve_fbo.read_into(staging, components=4, dtype=self.dtype, alignment=1)
+        return staging[::-1].copy()  # GL's first row is the bottom; one fresh array for the caller
+
+    def _staging(self, key: str, shape: tuple, dtype) -> np.ndarray:
+        """A readback buffer kept between frames, so a frame costs one allocation, not two."""
+        buf = self.__dict__.setdefault("_staging_buffers", {}).get(key)
+        if buf is None or buf.shape != shape or buf.dtype != dtype:
+            buf = self._staging_buffers[key] = np.empty(shape, dtype=dtype)
+        return buf
 
     def read_depth(self) -> np.ndarray:
         """Window-space depth in [0, 1], (height, width), first row = top (single-sampled only)."""
         if self.samples:
             raise ParameterError("read_depth needs a single-sampled target")
-        raw = self.fbo.read(components=1, attachment=-1, dtype="f4", alignment=1)
-        return np.frombuffer(raw, dtype=np.float32).reshape(self.size[1], self.size[0])[::-1].copy()
+        staging = self._staging("depth", (self.size[1], self.size[0]), np.float32)
+        self.fbo.read_into(staging, components=1, attachment=-1, dtype="f4", alignment=1)
+        return staging[::-1].copy()
 
     def release(self) -> None:
         for obj in (getattr(self, "color", None), getattr(self, "resolve_texture", None),

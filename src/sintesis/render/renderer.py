@@ -294,6 +294,8 @@ class Renderer:
             d["TEXTURE_COUNT"] = len(m.textures)
         if frame is not None:
             d.update(frame.data.get("defines", {}))  # frame-wide: a shadow map
+            # The number of lights fixed at compile time: the loop of eq 5.7 unrolls.
+            d.setdefault("LIGHT_COUNT", min(len(frame.scene.lights), MAX_LIGHTS))
         # A shadow map darkens per fragment: a Gouraud object is drawn with the Phong program then.
         per_fragment = "SHADOW_MAP" in d and shading == "gouraud"
         if item.mesh.mode in _TRIANGLE_MODES:

@@ -51,7 +51,11 @@ vec3 phong_light(int i, vec3 N, vec3 V, vec3 P, vec3 kd) {
 // All lights summed (eq 5.7). kd may be modulated by a texture (figure 6.1).
 vec3 phong(vec3 N, vec3 V, vec3 P, vec3 kd) {
     vec3 color = vec3(0.0);
+#ifdef LIGHT_COUNT
+    for (int i = 0; i < LIGHT_COUNT; ++i) {  // known when the program is built: the loop unrolls
+#else
     for (int i = 0; i < light_count.x && i < MAX_LIGHTS; ++i) {
+#endif
         color += phong_light(i, N, V, P, kd);
     }
     return color;
