@@ -28,7 +28,7 @@ from ..gl.state import gl_state
 from ..gl.target import RenderTarget
 from ..scene.camera import Camera
 from ..scene.scene import DrawItem, Scene, View
-from .lights import BLOCK_SIZE, MAX_LIGHTS, pack_lights
+from .lights import BLOCK_SIZE, MAX_LIGHTS, TYPES as LIGHT_TYPE_CODES, pack_lights
 
 LIGHTS_BINDING = 0
 MAX_TEXTURES = 4  # texture units one material may combine (common/texturing.glsl)
@@ -295,7 +295,10 @@ class Renderer:
         if frame is not None:
             d.update(frame.data.get("defines", {}))  # frame-wide: a shadow map
             # The number of lights fixed at compile time: the loop of eq 5.7 unrolls.
-            d.setdefault("LIGHT_COUNT", min(len(frame.scene.lights), MAX_LIGHTS))
+            lights = frame.scene.lights[:MAX_LIGHTS]
+            d.setdefault("LIGHT_COUNT", len(lights))
+            if lights:
+                d.setdefault("LIGHT_TYPES", ", ".join(str(LIGHT_TYPE_CODES[l.type]) for l in lights))
         # A shadow map darkens per fragment: a Gouraud object is drawn with the Phong program then.
         per_fragment = "SHADOW_MAP" in d and shading == "gouraud"
         if item.mesh.mode in _TRIANGLE_MODES:

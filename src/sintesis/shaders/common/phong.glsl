@@ -19,9 +19,17 @@ vec3 view_vector(vec3 P) {
 
 // One light: ambient + attenuation·spot·(diffuse + specular).
 // N: unit normal, V: unit vector to the viewer, P: eye-space position.
+#if defined(LIGHT_COUNT) && defined(LIGHT_TYPES) && LIGHT_COUNT > 0
+// The lights' types known when the program is built: the branches below fold away.
+const int light_types[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_TYPES);
+#define LIGHT_TYPE(i, l) light_types[i]
+#else
+#define LIGHT_TYPE(i, l) int(l.params.x)
+#endif
+
 vec3 phong_light(int i, vec3 N, vec3 V, vec3 P, vec3 kd) {
     Light l = lights[i];
-    int type = int(l.params.x);
+    int type = LIGHT_TYPE(i, l);
     vec3 L;
     float factor = 1.0;
     if (type == LIGHT_DIRECTIONAL) {
