@@ -24,10 +24,13 @@ def test_sigint_leaves_no_partial_image(tmp_path, delay):
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     files = sorted(p.name for p in tmp_path.iterdir())
-    if proc.returncode == 0:  # it finished before the signal: the file is whole
-        assert files == ["big.png"] and read_image(out).shape == (4096, 4096, 4)
+    # Whatever the moment of the signal, no temporary file is left and an image there is whole.
+    assert files in ([], ["big.png"]), f"left behind: {files}"
+    if files:
+        assert read_image(out).shape == (4096, 4096, 4)
+    if proc.returncode == 0:  # it finished before the signal
+        assert files == ["big.png"]
     else:
         assert proc.returncode in (130, -signal.SIGINT), err.decode()
-        assert files == [], f"left behind: {files}"
         if proc.returncode == 130:
             assert b"interrupted" in err
