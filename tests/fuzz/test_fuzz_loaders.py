@@ -211,3 +211,62 @@ def test_glsl_preprocessor_sample(tmp_path_factory, names, body):
     p = d / "x.glsl"
     p.write_text("".join(f'#include "{n}"\n' for n in names) + body)
     expect_own_error(preprocess, p, search=[d])
+
+
+# --- convolution kernels from the command line ------------------------------
+kernel_text = st.lists(st.sampled_from(list("0123456789.,;- eE+") + ["nan", "inf", "1e999", ",,", ";;"]),
+                       max_size=40).map("".join)
+
+
+def _kernel(text):
+    from sintesis.passes.image.convolution import as_kernel, parse_kernel
+    try:
+        k = parse_kernel(text)
+    except SintesisError as exc:
+        assert "\n" not in str(exc)
+        return
+    as_kernel(k)  # a parsed kernel is finite and 2-D, or as_kernel says why not (one line)
+
+
+@_settings(SAMPLE)
+@given(kernel_text)
+def test_kernel_strings_sample(text):
+    expect_own_error(_kernel, text)
+
+
+@pytest.mark.slow
+@_settings(CAMPAIGN)
+@given(kernel_text)
+def test_fuzz_kernel_strings(text):
+    expect_own_error(_kernel, text)
+
+
+# --- cube-map folders --------------------------------------------------------
+def _cubemap_folders(tmp_path, count, rnd_seed):
+    import shutil
+    from sintesis.textures import load_cubemap
+    rnd = random.Random(rnd_seed)
+    src = EXAMPLES / "scenes" / "cubemap"
+    faces = sorted(src.iterdir())
+    for i in range(count):
+        d = tmp_path / f"cube{i % 4}"
+        shutil.rmtree(d, ignore_errors=True)
+        d.mkdir()
+        for f in faces:
+            r = rnd.random()
+            if r < 0.1:
+                continue  # a missing face
+            data = f.read_bytes()
+            (d / f.name).write_bytes(mutate(data, rnd) if r < 0.3 else data)
+            if rnd.random() < 0.05:  # a second candidate for the same face
+                (d / (f.stem + ".jpg")).write_bytes(data)
+        expect_own_error(load_cubemap, d)
+
+
+def test_cubemap_folders_sample(tmp_path):
+    _cubemap_folders(tmp_path, 20, 7)
+
+
+@pytest.mark.slow
+def test_fuzz_cubemap_folders(tmp_path):
+    _cubemap_folders(tmp_path, CAMPAIGN, 8)
