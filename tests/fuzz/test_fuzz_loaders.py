@@ -157,13 +157,27 @@ def test_fuzz_obj_mutations(tmp_path):
     _obj_mutations(tmp_path, CAMPAIGN, 4)
 
 
-@_settings(SAMPLE)
-@given(st.sampled_from([".obj", ".stl", ".ply", ".off", ".glb"]), st.binary(max_size=300))
-def test_random_bytes_as_mesh_files_sample(tmp_path_factory, ext, data):
+def _random_mesh_bytes(tmp_path_factory, ext, data):
     from sintesis.geometry import load_mesh
     p = tmp_path_factory.mktemp("mesh") / f"x{ext}"
     p.write_bytes(data)
     expect_own_error(load_mesh, p)
+
+
+MESH_EXTS = st.sampled_from([".obj", ".stl", ".ply", ".off", ".glb"])
+
+
+@_settings(SAMPLE)
+@given(MESH_EXTS, st.binary(max_size=300))
+def test_random_bytes_as_mesh_files_sample(tmp_path_factory, ext, data):
+    _random_mesh_bytes(tmp_path_factory, ext, data)
+
+
+@pytest.mark.slow
+@_settings(CAMPAIGN)
+@given(MESH_EXTS, st.binary(max_size=300))
+def test_fuzz_random_bytes_as_mesh_files(tmp_path_factory, ext, data):
+    _random_mesh_bytes(tmp_path_factory, ext, data)
 
 
 # --- images ------------------------------------------------------------------
@@ -203,14 +217,25 @@ include_names = st.lists(st.sampled_from(list("abc./_-\\\"\n ") + ["..", "common
                          max_size=8).map("".join)
 
 
-@_settings(SAMPLE)
-@given(st.lists(include_names, max_size=4), st.text(max_size=60))
-def test_glsl_preprocessor_sample(tmp_path_factory, names, body):
+def _glsl(tmp_path_factory, names, body):
     from sintesis.gl.shaders import preprocess
     d = tmp_path_factory.mktemp("glsl")
     p = d / "x.glsl"
     p.write_text("".join(f'#include "{n}"\n' for n in names) + body)
     expect_own_error(preprocess, p, search=[d])
+
+
+@_settings(SAMPLE)
+@given(st.lists(include_names, max_size=4), st.text(max_size=60))
+def test_glsl_preprocessor_sample(tmp_path_factory, names, body):
+    _glsl(tmp_path_factory, names, body)
+
+
+@pytest.mark.slow
+@_settings(CAMPAIGN)
+@given(st.lists(include_names, max_size=4), st.text(max_size=60))
+def test_fuzz_glsl_preprocessor(tmp_path_factory, names, body):
+    _glsl(tmp_path_factory, names, body)
 
 
 # --- convolution kernels from the command line ------------------------------
