@@ -67,7 +67,7 @@ SCENES = sorted((EXAMPLES / "scenes").glob("*.toml"))
 
 
 # --- scene files -------------------------------------------------------------
-def _scene_mutations(tmp_path, count, rnd_seed):
+def check_scene_mutations(tmp_path, count, rnd_seed):
     from sintesis.scene import load_scene
     rnd = random.Random(rnd_seed)
     sources = [(p, p.read_bytes()) for p in SCENES]
@@ -82,12 +82,12 @@ def _scene_mutations(tmp_path, count, rnd_seed):
 
 
 def test_scene_file_mutations_sample(tmp_path):
-    _scene_mutations(tmp_path, SAMPLE, 1)
+    check_scene_mutations(tmp_path, SAMPLE, 1)
 
 
 @pytest.mark.slow
 def test_fuzz_scene_file_mutations(tmp_path):
-    _scene_mutations(tmp_path, CAMPAIGN, 2)
+    check_scene_mutations(tmp_path, CAMPAIGN, 2)
 
 
 values = st.recursive(
@@ -105,7 +105,7 @@ objects = st.fixed_dictionaries({}, optional={
     "material": st.sampled_from(["gold", "ruby", "nope"]) | values, "children": values, "alpha": values})
 
 
-def _build(doc):
+def check_build(doc):
     from sintesis.scene import build_scene
     expect_own_error(build_scene, doc, EXAMPLES / "scenes" / "fuzz.toml")
 
@@ -113,31 +113,31 @@ def _build(doc):
 @_settings(SAMPLE)
 @given(documents)
 def test_random_scene_documents_sample(doc):
-    _build(doc)
+    check_build(doc)
 
 
 @_settings(SAMPLE)
 @given(st.lists(objects, max_size=4))
 def test_random_objects_sample(objs):
-    _build({"objects": objs})
+    check_build({"objects": objs})
 
 
 @pytest.mark.slow
 @_settings(CAMPAIGN)
 @given(documents)
 def test_fuzz_random_scene_documents(doc):
-    _build(doc)
+    check_build(doc)
 
 
 @pytest.mark.slow
 @_settings(CAMPAIGN)
 @given(st.lists(objects, max_size=4))
 def test_fuzz_random_objects(objs):
-    _build({"objects": objs})
+    check_build({"objects": objs})
 
 
 # --- mesh files --------------------------------------------------------------
-def _obj_mutations(tmp_path, count, rnd_seed):
+def check_obj_mutations(tmp_path, count, rnd_seed):
     from sintesis.geometry import load_mesh
     rnd = random.Random(rnd_seed)
     src = (EXAMPLES / "scenes" / "meshes" / "cube.obj").read_bytes()
@@ -149,15 +149,15 @@ def _obj_mutations(tmp_path, count, rnd_seed):
 
 
 def test_obj_mutations_sample(tmp_path):
-    _obj_mutations(tmp_path, SAMPLE, 3)
+    check_obj_mutations(tmp_path, SAMPLE, 3)
 
 
 @pytest.mark.slow
 def test_fuzz_obj_mutations(tmp_path):
-    _obj_mutations(tmp_path, CAMPAIGN, 4)
+    check_obj_mutations(tmp_path, CAMPAIGN, 4)
 
 
-def _random_mesh_bytes(tmp_path_factory, ext, data):
+def check_random_mesh_bytes(tmp_path_factory, ext, data):
     from sintesis.geometry import load_mesh
     p = tmp_path_factory.mktemp("mesh") / f"x{ext}"
     p.write_bytes(data)
@@ -170,14 +170,14 @@ MESH_EXTS = st.sampled_from([".obj", ".stl", ".ply", ".off", ".glb"])
 @_settings(SAMPLE)
 @given(MESH_EXTS, st.binary(max_size=300))
 def test_random_bytes_as_mesh_files_sample(tmp_path_factory, ext, data):
-    _random_mesh_bytes(tmp_path_factory, ext, data)
+    check_random_mesh_bytes(tmp_path_factory, ext, data)
 
 
 @pytest.mark.slow
 @_settings(CAMPAIGN)
 @given(MESH_EXTS, st.binary(max_size=300))
 def test_fuzz_random_bytes_as_mesh_files(tmp_path_factory, ext, data):
-    _random_mesh_bytes(tmp_path_factory, ext, data)
+    check_random_mesh_bytes(tmp_path_factory, ext, data)
 
 
 # --- images ------------------------------------------------------------------
@@ -189,7 +189,7 @@ def _png_bytes():
     return buf.getvalue()
 
 
-def _image_mutations(tmp_path, count, rnd_seed):
+def check_image_mutations(tmp_path, count, rnd_seed):
     from sintesis.images import read_image
     rnd = random.Random(rnd_seed)
     sources = [(".png", _png_bytes()), (".jpg", (EXAMPLES / "scenes" / "cat.jpg").read_bytes()[:3000])]
@@ -204,12 +204,12 @@ def _image_mutations(tmp_path, count, rnd_seed):
 
 
 def test_image_mutations_sample(tmp_path):
-    _image_mutations(tmp_path, SAMPLE, 5)
+    check_image_mutations(tmp_path, SAMPLE, 5)
 
 
 @pytest.mark.slow
 def test_fuzz_image_mutations(tmp_path):
-    _image_mutations(tmp_path, CAMPAIGN, 6)
+    check_image_mutations(tmp_path, CAMPAIGN, 6)
 
 
 # --- GLSL includes -----------------------------------------------------------
@@ -217,7 +217,7 @@ include_names = st.lists(st.sampled_from(list("abc./_-\\\"\n ") + ["..", "common
                          max_size=8).map("".join)
 
 
-def _glsl(tmp_path_factory, names, body):
+def check_glsl(tmp_path_factory, names, body):
     from sintesis.gl.shaders import preprocess
     d = tmp_path_factory.mktemp("glsl")
     p = d / "x.glsl"
@@ -228,14 +228,14 @@ def _glsl(tmp_path_factory, names, body):
 @_settings(SAMPLE)
 @given(st.lists(include_names, max_size=4), st.text(max_size=60))
 def test_glsl_preprocessor_sample(tmp_path_factory, names, body):
-    _glsl(tmp_path_factory, names, body)
+    check_glsl(tmp_path_factory, names, body)
 
 
 @pytest.mark.slow
 @_settings(CAMPAIGN)
 @given(st.lists(include_names, max_size=4), st.text(max_size=60))
 def test_fuzz_glsl_preprocessor(tmp_path_factory, names, body):
-    _glsl(tmp_path_factory, names, body)
+    check_glsl(tmp_path_factory, names, body)
 
 
 # --- convolution kernels from the command line ------------------------------
@@ -243,7 +243,7 @@ kernel_text = st.lists(st.sampled_from(list("0123456789.,;- eE+") + ["nan", "inf
                        max_size=40).map("".join)
 
 
-def _kernel(text):
+def check_kernel(text):
     from sintesis.passes.image.convolution import as_kernel, parse_kernel
     try:
         k = parse_kernel(text)
@@ -256,18 +256,18 @@ def _kernel(text):
 @_settings(SAMPLE)
 @given(kernel_text)
 def test_kernel_strings_sample(text):
-    expect_own_error(_kernel, text)
+    expect_own_error(check_kernel, text)
 
 
 @pytest.mark.slow
 @_settings(CAMPAIGN)
 @given(kernel_text)
 def test_fuzz_kernel_strings(text):
-    expect_own_error(_kernel, text)
+    expect_own_error(check_kernel, text)
 
 
 # --- cube-map folders --------------------------------------------------------
-def _cubemap_folders(tmp_path, count, rnd_seed):
+def check_cubemap_folders(tmp_path, count, rnd_seed):
     import shutil
     from sintesis.textures import load_cubemap
     rnd = random.Random(rnd_seed)
@@ -289,9 +289,9 @@ def _cubemap_folders(tmp_path, count, rnd_seed):
 
 
 def test_cubemap_folders_sample(tmp_path):
-    _cubemap_folders(tmp_path, 20, 7)
+    check_cubemap_folders(tmp_path, 20, 7)
 
 
 @pytest.mark.slow
 def test_fuzz_cubemap_folders(tmp_path):
-    _cubemap_folders(tmp_path, CAMPAIGN, 8)
+    check_cubemap_folders(tmp_path, CAMPAIGN, 8)

@@ -23,7 +23,7 @@ def scene_file(tmp_path, text):
     return path
 
 
-def one_line_error(run_cli, path, tmp_path, *contains):
+def expect_one_line_error(run_cli, path, tmp_path, *contains):
     code, out, err = run_cli("render", path, "-o", tmp_path / "out.png")
     assert code == 2
     lines = err.strip().splitlines()
@@ -37,49 +37,49 @@ def one_line_error(run_cli, path, tmp_path, *contains):
 def test_a_cube_map_with_a_missing_face(run_cli, tmp_path):
     cube_folder(tmp_path / "sky", skip=("negy",))
     path = scene_file(tmp_path, '[skybox]\nmap = "sky"\n')
-    line = one_line_error(run_cli, path, tmp_path, "scene.toml", "skybox.map", "-Y is missing")
+    line = expect_one_line_error(run_cli, path, tmp_path, "scene.toml", "skybox.map", "-Y is missing")
     assert "negy" in line
 
 
 def test_an_environment_cube_map_with_faces_of_unequal_size(run_cli, tmp_path):
     cube_folder(tmp_path / "env", sizes={"posz": (32, 32)})
     path = scene_file(tmp_path, '[[objects]]\nmesh = "sphere"\nenvironment = "env"\n')
-    one_line_error(run_cli, path, tmp_path, "objects[0]", "environment.map", "differ in size")
+    expect_one_line_error(run_cli, path, tmp_path, "objects[0]", "environment.map", "differ in size")
 
 
 def test_a_cube_map_face_that_is_not_square(run_cli, tmp_path):
     cube_folder(tmp_path / "env", sizes={"posx": (16, 12)})
     path = scene_file(tmp_path, '[[objects]]\nmesh = "sphere"\nenvironment = { map = "env" }\n')
-    one_line_error(run_cli, path, tmp_path, "must be square")
+    expect_one_line_error(run_cli, path, tmp_path, "must be square")
 
 
 def test_a_mirror_that_is_not_planar(run_cli, tmp_path):
     path = scene_file(tmp_path, '[[objects]]\nname = "ball"\nmesh = "sphere"\n[[mirrors]]\nobject = "ball"\n')
-    one_line_error(run_cli, path, tmp_path, "mirror 'ball' is not planar")
+    expect_one_line_error(run_cli, path, tmp_path, "mirror 'ball' is not planar")
 
 
 def test_a_mirror_naming_no_object(run_cli, tmp_path):
     path = scene_file(tmp_path, '[[objects]]\nname = "floor"\nmesh = "plane"\n[[mirrors]]\nobject = "flor"\n')
-    one_line_error(run_cli, path, tmp_path, "mirrors[0].object", "no object named 'flor'", "floor")
+    expect_one_line_error(run_cli, path, tmp_path, "mirrors[0].object", "no object named 'flor'", "floor")
 
 
 def test_a_3d_texture_larger_than_the_gl_allows(run_cli, tmp_path, ctx):
     limit = ctx.info["GL_MAX_3D_TEXTURE_SIZE"]
     path = scene_file(tmp_path, f'[[objects]]\nname = "block"\nmesh = "cube"\n'
                                 f'solid_texture = {{ kind = "marble", size = {limit + 1} }}\n')
-    one_line_error(run_cli, path, tmp_path, "block", "solid_texture.size", "GL_MAX_3D_TEXTURE_SIZE")
+    expect_one_line_error(run_cli, path, tmp_path, "block", "solid_texture.size", "GL_MAX_3D_TEXTURE_SIZE")
 
 
 def test_a_3d_texture_over_the_toolkit_limit(run_cli, tmp_path, monkeypatch):
     monkeypatch.setenv("SINTESIS_MAX_TEXTURE3D_SIZE", "16")
     path = scene_file(tmp_path, '[[objects]]\nname = "block"\nmesh = "cube"\n'
                                 'solid_texture = { kind = "wood", size = 32 }\n')
-    one_line_error(run_cli, path, tmp_path, "solid_texture.size", "SINTESIS_MAX_TEXTURE3D_SIZE")
+    expect_one_line_error(run_cli, path, tmp_path, "solid_texture.size", "SINTESIS_MAX_TEXTURE3D_SIZE")
 
 
 def test_a_missing_normal_map(run_cli, tmp_path):
     path = scene_file(tmp_path, '[[objects]]\nmesh = "sphere"\nbump = { kind = "normal_map", map = "bumps.png" }\n')
-    one_line_error(run_cli, path, tmp_path, "objects[0]", "bump.map", "bumps.png")
+    expect_one_line_error(run_cli, path, tmp_path, "objects[0]", "bump.map", "bumps.png")
 
 
 @pytest.mark.parametrize("text, contains", [
@@ -91,4 +91,4 @@ def test_a_missing_normal_map(run_cli, tmp_path):
 ])
 def test_bad_section_values(run_cli, tmp_path, text, contains):
     path = scene_file(tmp_path, text)
-    one_line_error(run_cli, path, tmp_path, contains)
+    expect_one_line_error(run_cli, path, tmp_path, contains)

@@ -96,7 +96,7 @@ print(ex)
 """
 
 
-def _smoke(py: Path, work: Path) -> None:
+def check_smoke(py: Path, work: Path) -> None:
     work.mkdir(parents=True, exist_ok=True)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH",)}
     res = _run([py, "-c", SMOKE], cwd=work, env=env)
@@ -123,9 +123,9 @@ def _smoke(py: Path, work: Path) -> None:
 
 
 def test_wheel_installs_in_a_fresh_venv_and_renders(fresh_venv, tmp_path):
-    _smoke(fresh_venv, tmp_path / "wheel")
+    check_smoke(fresh_venv, tmp_path / "wheel")
 
 
 def test_sdist_installs_too(fresh_venv, dist, tmp_path):
     _run([fresh_venv, "-m", "pip", "install", "-q", "--force-reinstall", "--no-deps", dist[1]])
-    _smoke(fresh_venv, tmp_path / "sdist")
+    check_smoke(fresh_venv, tmp_path / "sdist")
