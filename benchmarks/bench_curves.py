@@ -19,23 +19,15 @@ time is scaled per point to the full count; the table says so. Run:
 
 from __future__ import annotations
 
-import time
 
 import numpy as np
+
+from _timing import best_of  # benchmarks/ is on sys.path when a script here runs
 
 N_CURVE = 1_000_000
 N_GEOMDL = 10_000
 TEAPOT_DIV = 64
 GEOMDL_SURF_SAMPLES = 17
-
-
-def best_of(fn, repeat: int = 5) -> float:
-    best = float("inf")
-    for _ in range(max(2, repeat)):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def _geomdl_curve(points, knots, degree=3):

@@ -21,21 +21,17 @@ from __future__ import annotations
 
 import os
 import tempfile
-import time
 
 import numpy as np
+
+from _timing import best_of as _best_of  # benchmarks/ is on sys.path when a script here runs
 
 SIZE = 256
 POINTWISE = 64
 
 
 def best_of(fn, repeat: int = 3) -> float:
-    best = float("inf")
-    for _ in range(max(2, repeat)):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+    return _best_of(fn, repeat)  # three runs: a 256³ volume takes a while
 
 
 def contenders() -> list[tuple[str, float, str]]:

@@ -15,20 +15,12 @@ Run: ``.venv/bin/python benchmarks/bench_picking.py``.
 
 from __future__ import annotations
 
-import time
 
 import numpy as np
 
+from _timing import best_of  # benchmarks/ is on sys.path when a script here runs
+
 SIZE = (640, 480)
-
-
-def best_of(fn, repeat: int = 5) -> float:
-    best = float("inf")
-    for _ in range(max(2, repeat)):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def _grid_scene():
