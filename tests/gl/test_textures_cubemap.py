@@ -1,27 +1,15 @@
 """Cube maps on the GPU (Listings 8.1, 8.2): texture(samplerCube, r) picks the face the GL table says."""
 
-import moderngl
 import numpy as np
-import pytest
 
-from sintesis.gl.context import check_error, get_context
 from sintesis.gl.resources_textures import upload_cubemap, upload_texture
-from sintesis.gl.shaders import ShaderLibrary
-from sintesis.gl.target import RenderTarget
 from sintesis.textures import (CubeMap, Texture2D, cubemap_direction, cubemap_lookup, labelled_cubemap,
                                sample_cubemap, unfold_cubemap)
 from sintesis.textures.cubemap import CROSS, FACES
 
+from .conftest import render_fullscreen
+
 N = 15   # odd, so the face centre (s = t = ½) is a texel centre, not a texel edge
-
-
-@pytest.fixture(scope="module")
-def gl():
-    ctx = get_context()
-    lib = ShaderLibrary(ctx)
-    yield ctx, lib
-    lib.release()
-    check_error(ctx)
 
 
 def coded_cube():
@@ -36,23 +24,9 @@ def coded_cube():
 
 def render_directions(ctx, lib, cube, directions):
     h, w = directions.shape[:2]
-    gdir = upload_texture(ctx, Texture2D(directions.astype(np.float32), filter="nearest"))
-    gcube = upload_cubemap(ctx, cube)
-    prog = lib.get("textures/sample_cube")
-    vao = ctx.vertex_array(prog.gl, [])
-    try:
-        with RenderTarget(ctx, w, h) as rt:
-            rt.clear()
-            gdir.use(0)
-            gcube.use(1)
-            prog["directions"] = 0
-            prog["cube"] = 1
-            vao.render(moderngl.TRIANGLES, vertices=3)
-            return rt.read()[..., :3]
-    finally:
-        vao.release()
-        gdir.release()
-        gcube.release()
+    textures = {"directions": upload_texture(ctx, Texture2D(directions.astype(np.float32), filter="nearest")),
+                "cube": upload_cubemap(ctx, cube)}
+    return render_fullscreen(ctx, lib.get("textures/sample_cube"), (w, h), textures)
 
 
 def test_axis_directions_and_diagonals_select_the_gl_face(gl):

@@ -13,22 +13,12 @@ import pytest
 
 from sintesis.errors import ParameterError
 from sintesis.gl import _glcalls as glc
-from sintesis.gl.context import check_error, get_context
+from sintesis.gl.context import check_error
 from sintesis.gl.resources_textures import TextureCache, upload_texture, upload_texture3d
-from sintesis.gl.shaders import ShaderLibrary
 from sintesis.gl.target import RenderTarget
 from sintesis.textures import (CubeMap, Texture2D, Texture3D, checkerboard, sample_texture, sample_volume)
 
 RED, BLUE = (230, 40, 20), (20, 90, 240)
-
-
-@pytest.fixture(scope="module")
-def gl():
-    ctx = get_context()
-    lib = ShaderLibrary(ctx)
-    yield ctx, lib
-    lib.release()
-    check_error(ctx)
 
 
 def draw_quad(ctx, lib, gltex, size, st0, st1):

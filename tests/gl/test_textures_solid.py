@@ -1,24 +1,13 @@
 """Wood and marble in GLSL (common/solid_textures.glsl) equal their numpy references on the same noise volume."""
 
-import moderngl
 import numpy as np
 import pytest
 
-from sintesis.gl.context import check_error, get_context
 from sintesis.gl.resources_textures import upload_texture, upload_texture3d
-from sintesis.gl.shaders import ShaderLibrary
-from sintesis.gl.target import RenderTarget
 from sintesis.images import to_uint8
 from sintesis.textures import Texture2D, marble, noise_texture3d, wood
 
-
-@pytest.fixture(scope="module")
-def gl():
-    ctx = get_context()
-    lib = ShaderLibrary(ctx)
-    yield ctx, lib
-    lib.release()
-    check_error(ctx)
+from .conftest import render_fullscreen
 
 
 @pytest.fixture(scope="module")
@@ -36,26 +25,10 @@ def slice_points(n, which):
 
 def render_solid(ctx, lib, volume, points, pattern, s1, s2):
     h, w = points.shape[:2]
-    gp = upload_texture(ctx, Texture2D(points, filter="nearest"))
-    gv = upload_texture3d(ctx, volume)          # the book's repeat + linear
-    prog = lib.get("textures/solid")
-    vao = ctx.vertex_array(prog.gl, [])
-    try:
-        with RenderTarget(ctx, w, h) as rt:
-            rt.clear()
-            gp.use(0)
-            gv.use(1)
-            prog["points"] = 0
-            prog["noise3d"] = 1
-            prog["pattern"] = pattern
-            prog["s1"] = s1
-            prog["s2"] = s2
-            vao.render(moderngl.TRIANGLES, vertices=3)
-            return rt.read()[..., :3]
-    finally:
-        vao.release()
-        gp.release()
-        gv.release()
+    textures = {"points": upload_texture(ctx, Texture2D(points, filter="nearest")),
+                "noise3d": upload_texture3d(ctx, volume)}  # the book's repeat + linear
+    return render_fullscreen(ctx, lib.get("textures/solid"), (w, h), textures,
+                             {"pattern": pattern, "s1": s1, "s2": s2})
 
 
 @pytest.mark.parametrize("name, pattern, s1, s2, which", [
