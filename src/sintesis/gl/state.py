@@ -27,6 +27,9 @@ BLEND_MODES = {
     # eq 7.2: C = α·Cs + Cd
     "additive": (moderngl.SRC_ALPHA, moderngl.ONE),
     "premultiplied": (moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA),
+    # weighted blended OIT (passes/oit.py): sum the weighted colours; multiply the revealage
+    "oit_accumulate": (moderngl.ONE, moderngl.ONE),
+    "oit_revealage": (moderngl.ZERO, moderngl.ONE_MINUS_SRC_ALPHA),
 }
 
 

@@ -26,10 +26,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-import moderngl
 
 from ..gl import _glcalls as glc
-from ..gl.state import BLEND_MODES
 from ..gl.target import RenderTarget
 from ..render.renderer import Frame
 from ..scene.scene import DrawItem
@@ -37,8 +35,6 @@ from . import transparency
 from ._fullscreen import draw_fullscreen
 
 # The two blend equations of the method, as gl_state presets.
-BLEND_MODES.setdefault("oit_accumulate", (moderngl.ONE, moderngl.ONE))
-BLEND_MODES.setdefault("oit_revealage", (moderngl.ZERO, moderngl.ONE_MINUS_SRC_ALPHA))
 
 READ_FRAMEBUFFER, DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
 DEPTH_BUFFER_BIT, NEAREST = 0x00000100, 0x2600
