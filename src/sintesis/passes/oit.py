@@ -26,7 +26,6 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-
 from ..gl import _glcalls as glc
 from ..gl.target import RenderTarget
 from ..render.renderer import Frame
