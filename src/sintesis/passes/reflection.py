@@ -46,12 +46,15 @@ def clip_plane(frame: Frame, plane: np.ndarray):
     """Clip everything drawn inside the block to ``plane`` (world space, kept where ≥ 0)."""
     uniforms = frame.data.setdefault("uniforms", {})
     uniforms["clip_plane"] = tuple(float(x) for x in plane)
+    defines = frame.data.setdefault("defines", {})
+    defines["CLIP_PLANE"] = True  # the programs drawn inside write gl_ClipDistance (shaders/passes/clip_plane.glsl)
     glc.lib().glEnable(CLIP_DISTANCE0)
     try:
         yield
     finally:
         glc.lib().glDisable(CLIP_DISTANCE0)
         uniforms.pop("clip_plane", None)
+        defines.pop("CLIP_PLANE", None)
 
 
 @contextmanager

@@ -299,6 +299,16 @@ class Renderer:
             d.setdefault("LIGHT_COUNT", len(lights))
             if lights:
                 d.setdefault("LIGHT_TYPES", ", ".join(str(LIGHT_TYPE_CODES[l.type]) for l in lights))
+                d.setdefault("LIGHT_ATTENUATED", ", ".join(
+                    "false" if tuple(l.attenuation) == (1.0, 0.0, 0.0) else "true" for l in lights))
+            # Switches known for the whole frame become constants (common/output.glsl, common/phong.glsl).
+            d.setdefault("SRGB_OUTPUT", int(frame.scene.output == "srgb"))
+            d.setdefault("ORTHOGRAPHIC", int(frame.camera.projection == "ortho"))
+        # The material's own switches (common/switches.glsl): unused colours and texture
+        # coordinates are not passed from the vertex stage at all.
+        d.setdefault("VERTEX_COLOR", int(bool(m.vertex_colors and item.mesh.has("color"))))
+        d.setdefault("DOUBLE_SIDED", int(bool(m.double_sided)))
+        d.setdefault("TEXCOORD", int(bool(m.textures) or any(k in m.features for k in MATERIAL_FEATURES)))
         # A shadow map darkens per fragment: a Gouraud object is drawn with the Phong program then.
         per_fragment = "SHADOW_MAP" in d and shading == "gouraud"
         if item.mesh.mode in _TRIANGLE_MODES:
@@ -366,7 +376,6 @@ class Renderer:
             for key, mod in MATERIAL_FEATURES.items():  # chapter 8's lattice, solid textures, bump, …
                 if key in m.features:
                     _hook(mod).bind(self, prog, item, frame)
-        prog.set_if_present("clip_plane", (0.0, 0.0, 0.0, 0.0))  # nothing clipped, unless a mirror's pass says
         for k, v in frame.data.get("uniforms", {}).items():  # frame-wide: a shadow map, a mirror's clip plane
             prog.set_if_present(k, v)
 

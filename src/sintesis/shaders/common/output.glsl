@@ -1,5 +1,10 @@
 // Output encoding: the book works in linear colour; sRGB output is an option.
+// SRGB_OUTPUT (0 or 1) fixes the choice when the program is built; without it, it is a uniform.
+#ifdef SRGB_OUTPUT
+const bool srgb_output = SRGB_OUTPUT != 0;
+#else
 uniform bool srgb_output;
+#endif
 
 vec4 encode_output(vec4 c) {
     if (!srgb_output) return c;

@@ -10,7 +10,13 @@ struct Material {
 };
 
 uniform Material material;
-uniform bool orthographic;  // parallel projection: the viewer is at infinity along +Z (eye space)
+// Parallel projection: the viewer is at infinity along +Z (eye space). ORTHOGRAPHIC (0 or 1)
+// fixes it when the program is built (render/renderer.py); without it, it is a uniform.
+#ifdef ORTHOGRAPHIC
+const bool orthographic = ORTHOGRAPHIC != 0;
+#else
+uniform bool orthographic;
+#endif
 
 // V: unit vector from the surface point (eye space) towards the viewer.
 vec3 view_vector(vec3 P) {
@@ -23,8 +29,16 @@ vec3 view_vector(vec3 P) {
 // The lights' types known when the program is built: the branches below fold away.
 const int light_types[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_TYPES);
 #define LIGHT_TYPE(i, l) light_types[i]
+#ifdef LIGHT_ATTENUATED
+// false for a light whose attenuation is (1, 0, 0): eq 5.3 is 1 there and is not evaluated.
+const bool light_attenuated[LIGHT_COUNT] = bool[LIGHT_COUNT](LIGHT_ATTENUATED);
+#define ATTENUATED(i) light_attenuated[i]
+#endif
 #else
 #define LIGHT_TYPE(i, l) int(l.params.x)
+#endif
+#ifndef ATTENUATED
+#define ATTENUATED(i) true
 #endif
 
 vec3 phong_light(int i, vec3 N, vec3 V, vec3 P, vec3 kd) {
@@ -38,7 +52,7 @@ vec3 phong_light(int i, vec3 N, vec3 V, vec3 P, vec3 kd) {
         vec3 toLight = l.position.xyz - P;
         float d = length(toLight);
         L = toLight / d;
-        factor = 1.0 / (l.attenuation.x + l.attenuation.y * d + l.attenuation.z * d * d);  // eq 5.3
+        if (ATTENUATED(i)) factor = 1.0 / (l.attenuation.x + l.attenuation.y * d + l.attenuation.z * d * d);  // eq 5.3
         if (type == LIGHT_SPOT) {
             // Figure 5.5: lit only inside the cone; the angle is between −L and S (Errata).
             float cosAngle = dot(-L, normalize(l.direction.xyz));

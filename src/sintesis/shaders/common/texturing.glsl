@@ -9,6 +9,14 @@ uniform vec2 texture_scale[TEXTURE_COUNT];
 #endif
 uniform int texcoord_mode;  // 0 mesh, 1 planar (xy), 2 spherical, 3 cylindrical
 
+// TEXCOORD 0 (a material with no texture and no technique that reads them): the programs pass
+// no texture coordinate from the vertex to the fragment stage.
+#if defined(TEXCOORD) && TEXCOORD == 0
+#define HAS_TEXCOORD 0
+#else
+#define HAS_TEXCOORD 1
+#endif
+
 vec2 texcoord_transform(vec2 uv, vec3 p) {
     if (texcoord_mode == 1) return p.xy * 0.5 + 0.5;
     if (texcoord_mode == 2) {

@@ -12,7 +12,12 @@ flat in vec3 v_color;
 #else
 in vec3 v_color;
 #endif
+#if HAS_TEXCOORD
 in vec2 v_texcoord;
+#define UV v_texcoord
+#else
+#define UV vec2(0.0)
+#endif
 
 uniform float alpha;
 
@@ -20,9 +25,9 @@ out vec4 frag_color;
 
 void main() {
 #ifdef LATTICE
-    lattice_discard(v_texcoord);  // Listing 8.3
+    lattice_discard(UV);  // Listing 8.3
 #endif
-    frag_color = encode_output(vec4(v_color * texture_color(v_texcoord), alpha));
+    frag_color = encode_output(vec4(v_color * texture_color(UV), alpha));
 #ifdef OIT_PASS
     frag_color = oit_output(frag_color);
 #endif

@@ -2,6 +2,7 @@
 // With FLAT defined (flat shading) the provoking vertex's colour fills the face.
 #include "common/phong.glsl"
 #include "common/texturing.glsl"
+#include "common/switches.glsl"
 
 #include "common/instancing.glsl"
 #include "passes/clip_plane.glsl"
@@ -13,14 +14,15 @@ in vec2 in_texcoord;
 
 uniform mat4 view;
 uniform mat4 projection;
-uniform bool use_vertex_color;
 
 #ifdef FLAT
 flat out vec3 v_color;
 #else
 out vec3 v_color;
 #endif
+#if HAS_TEXCOORD
 out vec2 v_texcoord;
+#endif
 
 void main() {
     vec4 W = MODEL * vec4(in_position, 1.0);
@@ -30,6 +32,8 @@ void main() {
     vec3 V = view_vector(P.xyz);
     vec3 kd = use_vertex_color ? in_color.rgb : material.kd;
     v_color = phong(N, V, P.xyz, kd);
+#if HAS_TEXCOORD
     v_texcoord = texcoord_transform(in_texcoord, in_position);
+#endif
     gl_Position = projection * P;
 }

@@ -1,6 +1,7 @@
 #include "common/phong.glsl"
 #include "common/output.glsl"
 #include "common/texturing.glsl"
+#include "common/switches.glsl"
 // Techniques of chapters 7–8, each selected by a #define (passes/ and materials/features/).
 #ifdef LATTICE
 #include "materials/features/lattice.glsl"
@@ -29,18 +30,26 @@ in float v_handedness;
 
 in vec3 v_normal;
 in vec3 v_position;
+#if HAS_VERTEX_COLOR
 in vec3 v_color;
+#define VERTEX_COLOR_RGB v_color
+#else
+#define VERTEX_COLOR_RGB vec3(1.0)
+#endif
+#if HAS_TEXCOORD
 in vec2 v_texcoord;
+#define UV v_texcoord
+#else
+#define UV vec2(0.0)
+#endif
 
-uniform bool use_vertex_color;
-uniform bool double_sided;
 uniform float alpha;
 
 out vec4 frag_color;
 
 void main() {
 #ifdef LATTICE
-    lattice_discard(v_texcoord);  // Listing 8.3
+    lattice_discard(UV);  // Listing 8.3
 #endif
     vec3 N = normalize(v_normal);
 #ifdef DISPLACEMENT
@@ -48,10 +57,10 @@ void main() {
 #endif
     if (double_sided && !gl_FrontFacing) N = -N;  // light the back of an open surface
 #ifdef BUMP
-    N = bump_normal(N, v_tangent, v_handedness, v_texcoord);
+    N = bump_normal(N, v_tangent, v_handedness, UV);
 #endif
     vec3 V = view_vector(v_position);
-    vec3 kd = (use_vertex_color ? v_color : material.kd) * texture_color(v_texcoord);
+    vec3 kd = (use_vertex_color ? VERTEX_COLOR_RGB : material.kd) * texture_color(UV);
 #ifdef SOLID_TEXTURE
     kd *= solid_color(v_object);
 #endif

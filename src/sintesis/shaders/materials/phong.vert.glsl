@@ -1,5 +1,6 @@
 // Phong shading (Listing 5.3): normal and position interpolated, lighting per fragment.
 #include "common/texturing.glsl"
+#include "common/switches.glsl"
 
 #include "common/instancing.glsl"
 #include "passes/clip_plane.glsl"
@@ -17,8 +18,12 @@ uniform mat4 projection;
 
 out vec3 v_normal;
 out vec3 v_position;
+#if HAS_VERTEX_COLOR
 out vec3 v_color;
+#endif
+#if HAS_TEXCOORD
 out vec2 v_texcoord;
+#endif
 #ifdef SOLID_TEXTURE
 out vec3 v_object;     // object-space position: the solid texture's coordinates (Listing 8.4)
 #endif
@@ -38,8 +43,12 @@ void main() {
     vec4 P = view * W;
     v_position = P.xyz;
     v_normal = NORMAL_MATRIX * in_normal;
+#if HAS_VERTEX_COLOR
     v_color = in_color.rgb;
+#endif
+#if HAS_TEXCOORD
     v_texcoord = texcoord_transform(in_texcoord, in_position);
+#endif
 #ifdef SOLID_TEXTURE
     v_object = p;
 #endif

@@ -12,14 +12,19 @@ in vec3 v_object;
 #endif
 
 in vec4 v_color;
+#if HAS_TEXCOORD
 in vec2 v_texcoord;
+#define UV v_texcoord
+#else
+#define UV vec2(0.0)
+#endif
 out vec4 frag_color;
 
 void main() {
 #ifdef LATTICE
-    lattice_discard(v_texcoord);  // Listing 8.3
+    lattice_discard(UV);  // Listing 8.3
 #endif
-    vec3 c = v_color.rgb * texture_color(v_texcoord);
+    vec3 c = v_color.rgb * texture_color(UV);
 #ifdef SOLID_TEXTURE
     c *= solid_color(v_object);
 #endif

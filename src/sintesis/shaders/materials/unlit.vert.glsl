@@ -2,6 +2,7 @@
 // of chapter 4) and pass a flat or per-vertex colour through (Exercise 2.3);
 // textures, when the material has them, multiply the colour (chapter 6).
 #include "common/texturing.glsl"
+#include "common/switches.glsl"
 
 #include "common/instancing.glsl"
 #include "passes/clip_plane.glsl"
@@ -13,18 +14,21 @@ in vec2 in_texcoord;
 uniform mat4 view;
 uniform mat4 projection;
 uniform vec4 color;
-uniform bool use_vertex_color;
 uniform float point_size;
 
 out vec4 v_color;
+#if HAS_TEXCOORD
 out vec2 v_texcoord;
+#endif
 #ifdef SOLID_TEXTURE
 out vec3 v_object;  // object-space position: the solid texture's coordinates (Listing 8.4)
 #endif
 
 void main() {
     v_color = use_vertex_color ? vec4(in_color.rgb, in_color.a * color.a) : color;
+#if HAS_TEXCOORD
     v_texcoord = texcoord_transform(in_texcoord, in_position);
+#endif
     gl_PointSize = point_size;
 #ifdef SOLID_TEXTURE
     v_object = in_position;
