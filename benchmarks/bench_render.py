@@ -172,12 +172,13 @@ def render_plan() -> list[tuple[str, str, str, list | None]]:
     forced = [(4, True)]  # pyrender: always 4× MSAA and depth
     return [
         ("W1", "floor", "minimal", None), ("W1", "floor", "sintesis-glsl", None), ("W1", "sintesis", "api", None),
+        ("W1", "sintesis", "api-view", None),
         ("W1", "pyvista", "actors", None), ("W1", "pyrender", "default", forced),
         ("W2", "floor", "per-object", None), ("W2", "floor", "instanced", None),
-        ("W2", "floor", "sintesis-glsl", None), ("W2", "sintesis", "api", None),
+        ("W2", "floor", "sintesis-glsl", None), ("W2", "sintesis", "api", None), ("W2", "sintesis", "api-view", None),
         ("W2", "sintesis", "scene-file", None), ("W2", "sintesis", "api-materials", None),
         ("W2", "pyvista", "actors", None), ("W2", "pyrender", "nodes", forced), ("W2", "pyrender", "instanced", forced),
-        ("W3", "floor", "minimal", None), ("W3", "sintesis", "api", None), ("W3", "pyvista", "actors", None),
+        ("W3", "floor", "minimal", None), ("W3", "sintesis", "api", None), ("W3", "sintesis", "api-view", None), ("W3", "pyvista", "actors", None),
         ("W3", "pyrender", "default", forced),
     ]
 

@@ -234,8 +234,9 @@ Contenders, all over headless EGL on the same GL, each in its own process, on th
   compiled Phong program and lights block, so *floor → floor (sintesis-glsl)* is the price of the general shader
   and *floor (sintesis-glsl) → sintesis* the price of the renderer's Python.
 - **sintesis**: `Renderer(w, h, samples).render(scene)` (+ `renderer.target.read_depth()`). `api`: the scene
-  built with `Scene`/`Node`/`Material`/`Light`/`Camera`; `scene-file`: the same cubes loaded from a generated TOML
-  (transforms as operation lists, evaluated every frame); `api-materials`: each cube its own material (shininess
+  built with `Scene`/`Node`/`Material`/`Light`/`Camera`; `api-view`: the same, read with `copy=False`;
+  `scene-file`: the same cubes loaded from a generated TOML (transforms as operation lists, without
+  expressions, so the scene is static and flattened once); `api-materials`: each cube its own material (shininess
   40 + i·10⁻⁶, invisible) so no two objects share a draw.
 - **pyvista**: `pyvista.Plotter(off_screen=True, lighting="none")` with VTK actors (one shared mapper for the
   cubes, a user matrix each), VTK's Phong, back faces culled; each frame `render_window.Render()` then
@@ -248,10 +249,10 @@ Contenders, all over headless EGL on the same GL, each in its own process, on th
   cube; `instanced`: one mesh with {n} poses. pyrender 0.1.45 pins `PyOpenGL==3.1.0`; the project's venv keeps
   PyOpenGL 3.1.10 (the viewer needs it), which pyrender runs on here.
 
-Fairness notes. sintesis's `RenderTarget.read_depth()` refuses multisampled targets, so with MSAA sintesis's
-depth is read from `renderer.target.resolve_fbo` (resolved by `render()`), the only way the API leaves.
-sintesis's `read()` returns a fresh top-row-first copy; the floor returns a flipped view of a reused array
-(what a streaming consumer needs; a caller keeping 30 frames would copy). Every contender reads RGBA uint8
+Fairness notes. With MSAA, sintesis's `read_depth()` reads the resolve that `render()` made.
+sintesis's `render()` returns a fresh top-row-first copy by default; the floor returns a flipped view of a
+reused array (what a streaming consumer needs; a caller keeping 30 frames would copy). `api-view` is
+sintesis doing what the floor does, `render(scene, copy=False)` and `read_depth(copy=False)`. Every contender reads RGBA uint8
 (and float32 depth); pyrender's depth is linearised by pyrender."""
 
 

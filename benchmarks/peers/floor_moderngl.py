@@ -48,7 +48,11 @@ def sintesis_program(ctx, view, proj, workload):
     from sintesis.gl.shaders import ShaderLibrary
     from sintesis.render.lights import BLOCK_SIZE, MAX_LIGHTS, pack_lights
     from sintesis.scene.light import Light
-    prog = ShaderLibrary(ctx).get("materials/phong", {"MAX_LIGHTS": MAX_LIGHTS})
+    # The defines Renderer.material_program gives these scenes' objects: one point light of attenuation
+    # (1, 0, 0), linear output, perspective, one-sided, no vertex colours, no textures.
+    defines = {"MAX_LIGHTS": MAX_LIGHTS, "LIGHT_COUNT": 1, "LIGHT_TYPES": "1", "LIGHT_ATTENUATED": "false",
+               "SRGB_OUTPUT": 0, "ORTHOGRAPHIC": 0, "DOUBLE_SIDED": 0, "VERTEX_COLOR": 0, "TEXCOORD": 0}
+    prog = ShaderLibrary(ctx).get("materials/phong", defines)
     prog.bind_block("Lights", 0)
     ubo = ctx.buffer(pack_lights([Light(type="point", position=WORKLOADS[workload]["light"], La=LIGHT_RGB,
                                         Ld=LIGHT_RGB, Ls=LIGHT_RGB)], view))

@@ -4,9 +4,10 @@ Variants: ``api`` (the scene built with ``Scene``/``Node``/``Material``/``Light`
 and, for W2, ``scene-file`` (the same cubes read from a generated TOML by
 ``load_scene``: each object's transform is a list of operations evaluated per
 frame) and ``api-materials`` (each cube its own material, shininess 40 + i·10⁻⁶,
-invisible, so that no two objects can share a draw: the one-draw-per-object path). Depth is ``renderer.target.read_depth()``; with MSAA that method
-refuses (it needs a single-sampled target), so the resolved depth is read from
-``renderer.target.resolve_fbo`` — the only way the API leaves.
+invisible, so that no two objects can share a draw: the one-draw-per-object path);
+``api-view`` is ``api`` reading with ``copy=False`` (a view of the renderer's readback
+buffer, as the floor reads, instead of a fresh array). Depth is
+``renderer.target.read_depth()`` (with MSAA, from the resolve ``render()`` made).
 
 ``--profile PATH`` also runs the timed frames once more under cProfile and
 writes the stats (``pstats`` format) there; ``--pyinstrument PATH`` writes a
@@ -18,7 +19,6 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import numpy as np
 
 from _common import (BACKGROUND, FAR, FOVY, KA, KD, KS, LIGHT_RGB, NEAR, SHININESS, UP, WORKLOADS, load, measure,
                      parser, report)
@@ -57,27 +57,22 @@ def main() -> None:
     if variant == "scene-file":
         scene = load_scene(args.data / f"{args.workload.lower()}.toml")
     else:
-        scene = build_api_scene(args.workload, args.data, own_materials=variant == "api-materials")
+        scene = build_api_scene(args.workload, args.data, own_materials=variant == "api-materials")  # api, api-view
     w, h = WORKLOADS[args.workload]["size"]
     renderer = Renderer(w, h, samples=args.samples)
     target = renderer.target
-    msaa_depth = args.depth and target.samples > 0
+    copy = variant != "api-view"
 
     def frame():
-        color = renderer.render(scene)
+        color = renderer.render(scene, copy=copy)
         if not args.depth:
             return color, None
-        if msaa_depth:  # render() has resolved colour and depth into resolve_fbo
-            raw = target.resolve_fbo.read(components=1, attachment=-1, dtype="f4", alignment=1)
-            return color, np.frombuffer(raw, np.float32).reshape(h, w)[::-1].copy()
-        return color, target.read_depth()
+        return color, target.read_depth(copy=copy)
 
     setup = time.perf_counter() - t_setup
     result = measure(frame, args, setup)
     result.update(contender="sintesis", variant=variant, gl_renderer=renderer.ctx.info["GL_RENDERER"],
                   samples_obtained=target.samples, objects=len(scene.collect()))
-    if msaa_depth:
-        result["note"] = "depth via target.resolve_fbo (read_depth needs a single-sampled target)"
     if args.profile:
         import cProfile
         prof = cProfile.Profile()

@@ -9,6 +9,8 @@ matrix is (3, 3)); matrices are transposed once, at upload to GL.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -110,18 +112,27 @@ def look_at(eye: ArrayLike, target: ArrayLike, up: ArrayLike) -> np.ndarray:
     """Camera (view) matrix of eq 4.1: world to eye coordinates, looking down −Z."""
     e, c, u = _vec3(eye, "eye"), _vec3(target, "target"), _vec3(up, "up")
     f = c - e
-    if np.linalg.norm(f) == 0.0:
+    nf = math.sqrt(float(f @ f))
+    if nf == 0.0:
         raise ParameterError("look_at: eye and target are the same point")
-    f /= np.linalg.norm(f)
-    s = np.cross(f, u)
-    if np.linalg.norm(s) < 1e-9 * max(1.0, np.linalg.norm(u)):
+    f /= nf
+    s = _cross(f, u)
+    ns = math.sqrt(float(s @ s))
+    if ns < 1e-9 * max(1.0, math.sqrt(float(u @ u))):
         raise ParameterError("look_at: up is parallel to the view direction (or zero)")
-    s /= np.linalg.norm(s)
-    v = np.cross(s, f)
+    s /= ns
+    v = _cross(s, f)
     m = np.eye(4)
     m[0, :3], m[1, :3], m[2, :3] = s, v, -f
     m[:3, 3] = -m[:3, :3] @ e
     return m.astype(np.float32)
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b of two 3-vectors (np.cross costs ten times more for one pair)."""
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
 def ortho(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:

@@ -121,6 +121,7 @@ class RenderTarget:
         return self.size[1]
 
     def use(self) -> None:
+        self._resolved = False  # drawing may follow
         self.fbo.use()
         self.ctx.viewport = (0, 0, *self.size)
 
@@ -131,21 +132,29 @@ class RenderTarget:
         clear_stencil(stencil)
 
     def resolve(self) -> None:
+        """Resolve the multisampled colour and depth into ``resolve_fbo`` (nothing to do single-sampled)."""
         if self.samples:
             self.ctx.copy_framebuffer(self.resolve_fbo, self.fbo)
+            self._resolved = True
 
     def texture(self) -> moderngl.Texture:
         """The resolved colour as a texture (for post-processing passes)."""
         self.resolve()
         return self.resolve_texture
 
-    def read(self) -> np.ndarray:
-        """Resolve and read back RGBA: (height, width, 4), first row = top of the image."""
+    def read(self, copy: bool = True) -> np.ndarray:
+        """Resolve and read back RGBA: (height, width, 4), first row = top of the image.
+
+        ``copy=False`` returns a view of the target's own readback buffer instead of a
+        fresh array: no copy of the image (a negative row stride), overwritten by the
+        next read. For a consumer that uses each frame at once (a video encoder, a
+        stream); ``np.ascontiguousarray`` makes it contiguous.
+        """
         self.resolve()
         dtype = np.uint8 if self.dtype == "f1" else np.float32
         staging = self._staging("color", (self.size[1], self.size[0], 4), dtype)
         self.resolve_fbo.read_into(staging, components=4, dtype=self.dtype, alignment=1)
-        return staging[::-1].copy()  # GL's first row is the bottom; one fresh array for the caller
+        return staging[::-1].copy() if copy else staging[::-1]  # GL's first row is the bottom
 
     def _staging(self, key: str, shape: tuple, dtype) -> np.ndarray:
         """A readback buffer kept between frames, so a frame costs one allocation, not two."""
@@ -154,13 +163,17 @@ class RenderTarget:
             buf = self._staging_buffers[key] = np.empty(shape, dtype=dtype)
         return buf
 
-    def read_depth(self) -> np.ndarray:
-        """Window-space depth in [0, 1], (height, width), first row = top (single-sampled only)."""
-        if self.samples:
-            raise ParameterError("read_depth needs a single-sampled target")
+    def read_depth(self, copy: bool = True) -> np.ndarray:
+        """Window-space depth in [0, 1], (height, width), first row = top; ``copy`` as in :meth:`read`.
+
+        A multisampled target's depth is read from its resolve (resolved again only if
+        something was drawn since the last :meth:`read`).
+        """
+        if self.samples and not self.__dict__.get("_resolved", False):
+            self.resolve()
         staging = self._staging("depth", (self.size[1], self.size[0]), np.float32)
-        self.fbo.read_into(staging, components=1, attachment=-1, dtype="f4", alignment=1)
-        return staging[::-1].copy()
+        self.resolve_fbo.read_into(staging, components=1, attachment=-1, dtype="f4", alignment=1)
+        return staging[::-1].copy() if copy else staging[::-1]
 
     def release(self) -> None:
         for obj in (getattr(self, "color", None), getattr(self, "resolve_texture", None),

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from ..scene.revision import current as revision
 from ..scene.scene import DrawItem
 
 MIN_INSTANCES = 3  # below this, single draws are as cheap
@@ -51,31 +52,95 @@ def normal_matrices(mv: np.ndarray) -> np.ndarray:
     return cof
 
 
+class _Group:
+    """Items drawn together: one instanced draw, or single draws when there are few."""
+
+    def __init__(self, items: list[DrawItem], idx: list[int], models: np.ndarray, mirrored: bool, single: bool):
+        self.first, self.mirrored, self.single = items[idx[0]], mirrored, single
+        self.items = [items[i] for i in idx]
+        self.models = models[idx]
+        n = len(idx)
+        self.model_columns = np.ascontiguousarray(self.models.transpose(0, 2, 1).reshape(n, 16), dtype=np.float32)
+        self._view: bytes | None = None
+        self._data: bytes = b""
+
+    def instance_data(self, view: np.ndarray) -> bytes:
+        """Model matrix and normal matrix (of view·model) per instance, column-major; kept while the view holds."""
+        key = np.asarray(view, dtype=np.float32).tobytes()
+        if key != self._view:
+            n = len(self.models)
+            data = np.empty((n, 25), dtype=np.float32)
+            data[:, :16] = self.model_columns
+            mv = np.asarray(view, dtype=np.float64) @ self.models
+            data[:, 16:] = normal_matrices(mv).transpose(0, 2, 1).reshape(n, 9)
+            self._view, self._data = key, data.tobytes()
+        return self._data
+
+
+class _Plan:
+    """How a list of items is drawn: its groups, computed once while the scene graph does not change."""
+
+    def __init__(self, items: list[DrawItem], pre: np.ndarray | None):
+        self.items, self.revision = items, revision()
+        models = np.stack([it.model for it in items]).astype(np.float64)
+        if pre is not None:
+            models = np.asarray(pre, dtype=np.float64) @ models
+        dets = np.linalg.det(models[:, :3, :3])
+        groups: dict[tuple, list[int]] = defaultdict(list)
+        keys: dict[int, tuple] = {}
+        for i, it in enumerate(items):
+            mk = keys.get(id(it.material))
+            if mk is None:
+                mk = keys[id(it.material)] = material_key(it.material)
+            groups[(id(it.mesh), mk, bool(dets[i] < 0))].append(i)
+        self.groups = []
+        for (_, _, mirrored), idx in groups.items():
+            m = items[idx[0]].material
+            # Objects a technique draws with its own program (FEATURE_PROGRAMS, e.g. chapter 12's animate) go one by one.
+            single = len(idx) < MIN_INSTANCES or _has_feature_program(m)
+            self.groups.append(_Group(items, idx, models, mirrored, single))
+
+
+MAX_PLANS = 8  # lists of items kept per renderer: the frame's opaque objects, a mirror's reflection, …
+
+
+def plan_for(renderer, items: list[DrawItem], pre: np.ndarray | None) -> _Plan:
+    """The batching plan of these items, reused while they are the same objects and the scene is unchanged."""
+    plans = renderer.resources.get("batch_plans")
+    if plans is None:
+        plans = renderer.resources["batch_plans"] = _Plans()
+    now = revision()
+    if plans.revision != now:
+        plans.clear()
+        plans.revision = now
+    key = (None if pre is None else np.asarray(pre, dtype=np.float32).tobytes(), len(items))
+    plan = plans.get(key)
+    if plan is None or plan.items != items:  # DrawItems compare by identity: a C loop over the list
+        if len(plans) >= MAX_PLANS:
+            plans.clear()
+        plan = plans[key] = _Plan(list(items), pre)
+    return plan
+
+
+class _Plans(dict):
+    revision = -1
+
+    def release(self) -> None:
+        self.clear()
+
+
 def draw_batched(renderer, items: list[DrawItem], frame, pre: np.ndarray | None = None, **state) -> None:
     if not items:
         return
-    models = np.stack([it.model for it in items]).astype(np.float64)
-    if pre is not None:
-        models = np.asarray(pre, dtype=np.float64) @ models
-    dets = np.linalg.det(models[:, :3, :3])
-    groups: dict[tuple, list[int]] = defaultdict(list)
-    keys: dict[int, tuple] = {}
-    for i, it in enumerate(items):
-        mk = keys.get(id(it.material))
-        if mk is None:
-            mk = keys[id(it.material)] = material_key(it.material)
-        groups[(id(it.mesh), mk, bool(dets[i] < 0))].append(i)
-    for (_, _, mirrored), idx in groups.items():
-        first = items[idx[0]]
+    for g in plan_for(renderer, items, pre).groups:
         extra: dict[str, Any] = dict(state)
-        if first.material.wireframe is not None:
+        if g.first.material.wireframe is not None:
             extra.setdefault("polygon_offset", (1.0, 1.0))  # the overlay's lines win the depth test
-        # Objects a technique draws with its own program (FEATURE_PROGRAMS, e.g. chapter 12's animate) go one by one.
-        if len(idx) < MIN_INSTANCES or _has_feature_program(first.material):
-            for i in idx:
-                renderer.draw_item(items[i], frame, model=models[i].astype(np.float32), **extra)
+        if g.single:
+            for it, model in zip(g.items, g.models):
+                renderer.draw_item(it, frame, model=model.astype(np.float32), **extra)
             continue
-        _draw_instanced(renderer, first, models[idx], frame, mirrored, extra)
+        _draw_instanced(renderer, g, frame, extra)
 
 
 def _has_feature_program(material) -> bool:
@@ -83,23 +148,20 @@ def _has_feature_program(material) -> bool:
     return bool(material.features) and any(k in material.features for k in FEATURE_PROGRAMS)
 
 
-def _draw_instanced(renderer, item: DrawItem, models: np.ndarray, frame, mirrored: bool, state: dict) -> None:
+def _draw_instanced(renderer, group: _Group, frame, state: dict) -> None:
     from ..gl.state import gl_state
+    item = group.first
     prog = renderer.material_program(item, {"INSTANCED": True}, frame)
-    n = len(models)
-    mv = np.asarray(frame.view, dtype=np.float64) @ models
-    data = np.empty((n, 25), dtype=np.float32)
-    data[:, :16] = models.transpose(0, 2, 1).reshape(n, 16)        # column-major for GL
-    data[:, 16:] = normal_matrices(mv).transpose(0, 2, 1).reshape(n, 9)
+    data = group.instance_data(frame.view)
     gpu = renderer.meshes.get(item.mesh)
-    buf = _instance_buffer(renderer, id(item.mesh), prog, data.nbytes)
-    buf.write(data.tobytes())
+    buf = _instance_buffer(renderer, id(item.mesh), prog, len(data))
+    buf.write(data)
     renderer.set_material_uniforms(prog, item, frame)
     state.setdefault("cull", not item.material.double_sided and item.mesh.mode in _TRIANGLES)
-    state.setdefault("front_face", "cw" if mirrored else "ccw")
+    state.setdefault("front_face", "cw" if group.mirrored else "ccw")
     with gl_state(renderer.ctx, framebuffer=frame.target.fbo, **state):
         renderer.ctx.viewport = frame.viewport
-        gpu.render_instanced(prog, buf, n)
+        gpu.render_instanced(prog, buf, len(group.models))
 
 
 class _Buffers(dict):

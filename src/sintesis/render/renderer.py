@@ -166,11 +166,15 @@ class Renderer:
 
     # --- the frame ---------------------------------------------------------
     def render(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
-               camera: Camera | None = None) -> np.ndarray:
-        """Draw ``scene`` at ``time`` and return RGBA uint8 (height, width, 4), first row at the top."""
+               camera: Camera | None = None, copy: bool = True) -> np.ndarray:
+        """Draw ``scene`` at ``time`` and return RGBA uint8 (height, width, 4), first row at the top.
+
+        ``copy=False``: a view of the renderer's readback buffer, overwritten by the next
+        frame, instead of a fresh array (see :meth:`RenderTarget.read`).
+        """
         try:
             self.draw(scene, time, overrides, camera)
-            image = self.target.read()
+            image = self.target.read(copy=copy)
         except moderngl.Error as exc:  # out of memory, lost context, a driver's own refusal
             raise ContextError(driver_message(exc)) from None
         if scene.post:

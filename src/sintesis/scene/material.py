@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
+from .revision import Tracked
 
 SHADINGS = ("unlit", "flat", "gouraud", "phong")
 
@@ -49,7 +50,7 @@ def _rgb(v, name: str) -> tuple[float, float, float]:
 
 
 @dataclass
-class Material:
+class Material(Tracked):
     """Surface description. ``color`` is the unlit colour (and the default kd).
 
     Phong terms follow eq 5.1–5.7: ambient ka·La, diffuse kd·Ld·(N·L),

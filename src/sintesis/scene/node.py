@@ -19,6 +19,7 @@ from ..errors import SceneError
 from ..geometry.mesh import Mesh
 from .expressions import value
 from .material import Material
+from .revision import Tracked
 
 OPS = ("translate", "rotate", "rotate_x", "rotate_y", "rotate_z", "scale", "matrix")
 IDENTITY = np.eye(4, dtype=np.float32)
@@ -68,8 +69,8 @@ def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.n
     return m.astype(np.float32)
 
 
-@dataclass
-class Node:
+@dataclass(eq=False)
+class Node(Tracked):
     """A scene-graph node. ``mesh`` may be None for a pure transform (a group)."""
 
     name: str = ""

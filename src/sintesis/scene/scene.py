@@ -20,6 +20,7 @@ from .camera import Camera
 from .light import Light
 from .material import Material
 from .node import Node
+from .revision import Tracked, current as revision
 
 # Technique hooks for values that change with time (chapter 12), imported only when a scene uses them.
 # Scene section → "module:function(section, env) -> {name: value}": more names for expressions (keyframes, paths).
@@ -65,7 +66,7 @@ class View:
     fit: bool = False
 
 
-@dataclass
+@dataclass(eq=False)  # compared by identity: a frame's items are checked against the last frame's
 class DrawItem:
     name: str
     mesh: Mesh
@@ -75,8 +76,8 @@ class DrawItem:
     id: int  # 1-based, stable within a scene: the picking ID
 
 
-@dataclass
-class Scene:
+@dataclass(eq=False)
+class Scene(Tracked):
     nodes: list[Node] = field(default_factory=list)
     camera: Camera = field(default_factory=Camera)
     lights: list[Light] = field(default_factory=list)
@@ -142,30 +143,51 @@ class Scene:
 
     def collect(self, time: float = 0.0, overrides: Mapping[str, float] | None = None,
                 env: Mapping[str, float] | None = None) -> list[DrawItem]:
+        """The draw items at these parameter values, in scene order.
+
+        A static scene (nothing depends on time or parameters) is flattened once:
+        while the scene graph's revision (:mod:`sintesis.scene.revision`) stays
+        the same, the same items come back, in a new list.
+        """
+        cached = self.__dict__.get("_collect_cache")
+        if cached is not None and cached[0] == revision():
+            return list(cached[1])
         env = dict(env) if env is not None else self.env(time, overrides)
         items: list[DrawItem] = []
         counter = [0]
+        dynamic = [False]
 
         def visit(node: Node, parent: np.ndarray | None, prefix: str) -> None:
             path = f"{prefix}/{node.name}" if prefix else (node.name or f"object{counter[0] + 1}")
             local = node.local_matrix(env)
+            if node.transform is not None and (node._static is None or node._static[0] is not node.transform):
+                dynamic[0] = True  # an expression: evaluated again next frame
             world = local if parent is None else parent @ local
             counter[0] += 1
             ident = counter[0]
+            if isinstance(node.visible, str):
+                dynamic[0] = True
             if not node.is_visible(env):
                 return
             if node.mesh is not None:
                 mat = node.material
-                for key, spec in MATERIAL_HOOKS.items():
-                    if key in mat.features:
-                        mat = _hook(spec)(mat, env)
+                if mat.features:
+                    for key, spec in MATERIAL_HOOKS.items():
+                        if key in mat.features:
+                            mat = _hook(spec)(mat, env)
+                            dynamic[0] = True
                 items.append(DrawItem(path, node.mesh, world if world.dtype == np.float32 else
                                       world.astype(np.float32), mat, node, ident))
             for c in node.children:
                 visit(c, world, path)
 
+        start = revision()
         for n in self.nodes:
             visit(n, None, "")
+        if not dynamic[0] and revision() == start:
+            self.__dict__["_collect_cache"] = (start, items)
+            return list(items)
+        self.__dict__.pop("_collect_cache", None)
         return items
 
     def bounds(self, time: float = 0.0, items: list[DrawItem] | None = None) -> tuple[np.ndarray, np.ndarray]:

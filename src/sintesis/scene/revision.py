@@ -1,0 +1,74 @@
+"""One counter that every change to a scene graph advances, so per-frame work can be reused.
+
+A static scene (no expression in a transform or a visibility, no animated
+material) gives the same draw items every frame; :meth:`Scene.collect` and the
+renderer's batching (``render/batching.py``) keep what they computed and reuse
+it while :func:`current` has not moved. Assigning a field of a
+:class:`~sintesis.scene.node.Node`, a :class:`~sintesis.scene.material.Material`
+or a :class:`~sintesis.scene.scene.Scene`, creating one, or changing a
+``Scene.nodes``, ``Node.children``, ``Material.textures`` or
+``Material.features`` container in place advances it.
+
+Not seen, as with :meth:`Node.local_matrix`'s cache: writing into a numpy
+array in place, or editing the operation list of a transform in place.
+Assign a new value instead.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+_counter = [0]
+
+
+def current() -> int:
+    """The scene graph's revision: equal values mean nothing a frame reads has changed."""
+    return _counter[0]
+
+
+def advance() -> None:
+    _counter[0] += 1
+
+
+class Tracked:
+    """Dataclass mixin: assigning any public field advances the revision."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name[0] != "_":
+            _counter[0] += 1
+            if isinstance(value, list) and not isinstance(value, TrackedList) and name in _CONTAINERS:
+                value = TrackedList(value)
+            elif isinstance(value, dict) and not isinstance(value, TrackedDict) and name in _CONTAINERS:
+                value = TrackedDict(value)
+        object.__setattr__(self, name, value)
+
+
+_CONTAINERS = frozenset({"nodes", "children", "textures", "features"})
+
+
+def _advancing(method):
+    def wrapper(self, *args, **kwargs):
+        _counter[0] += 1
+        return method(self, *args, **kwargs)
+    wrapper.__name__ = method.__name__
+    wrapper.__doc__ = method.__doc__
+    return wrapper
+
+
+class TrackedList(list):
+    """A list whose in-place changes advance the revision."""
+
+    __slots__ = ()
+    for _name in ("append", "extend", "insert", "remove", "pop", "clear", "sort", "reverse",
+                  "__setitem__", "__delitem__", "__iadd__", "__imul__"):
+        locals()[_name] = _advancing(getattr(list, _name))
+    del _name
+
+
+class TrackedDict(dict):
+    """A dict whose in-place changes advance the revision."""
+
+    __slots__ = ()
+    for _name in ("__setitem__", "__delitem__", "pop", "popitem", "clear", "update", "setdefault", "__ior__"):
+        locals()[_name] = _advancing(getattr(dict, _name))
+    del _name
