@@ -47,6 +47,9 @@ class Brightness(Pass):
         set_sampling(sources[0], "nearest")
         fullscreen(gl, prog, {"image": sources[0]}, out, {"alpha": self.factor})
 
+    def point(self):
+        return "brightness", (self.factor, 0.0, 0.0, 0.0)
+
     def describe(self):
         return f"brightness {self.factor:g}"
 
@@ -60,6 +63,9 @@ class Negative(Pass):
     def apply(self, gl, sources, out, pool):
         set_sampling(sources[0], "nearest")
         fullscreen(gl, gl.program("negative"), {"image": sources[0]}, out)
+
+    def point(self):
+        return "negative", (0.0, 0.0, 0.0, 0.0)
 
 
 @dataclass
@@ -84,6 +90,9 @@ class Grayscale(Pass):
     def apply(self, gl, sources, out, pool):
         set_sampling(sources[0], "nearest")
         fullscreen(gl, gl.program("grayscale"), {"image": sources[0]}, out, {"weights": self._w})
+
+    def point(self):
+        return "grayscale", (*self._w, 0.0)
 
 
 def check_alpha(alpha, what: str = "blend alpha") -> float:

@@ -23,6 +23,7 @@ import numpy as np
 
 from ...errors import ParameterError
 from .core import WRAP_MODES, Pass, Surface, fullscreen, set_sampling
+from .fusion import point_defines, set_point_params
 
 # Table 9.1 (a) blur: ones divided by 9, as the text says; (b) sharpen; (c) edge detection.
 PRESETS: dict[str, np.ndarray] = {
@@ -154,8 +155,11 @@ class Convolution(Pass):
     normalize: bool = False
     separable: bool | None = None
     name = "convolve"
+    fusable = True  # a chain may give it per-pixel effects to apply before and after (fusion.py)
 
     def __post_init__(self):
+        self.pre: list[Pass] = []   # per-pixel effects applied to every texel read
+        self.post: list[Pass] = []  # and to the result
         self.kernel = as_kernel(self.kernel, self.normalize)
         if self.wrap not in WRAP_MODES:
             raise ParameterError(f"wrap {self.wrap!r}: expected one of {', '.join(WRAP_MODES)}")
@@ -195,17 +199,20 @@ class Convolution(Pass):
         return self._parts is not None
 
     def describe(self):
-        return f"convolve {self.kernel.shape[0]}x{self.kernel.shape[1]}"
+        fused = "".join(f"{p.describe()} → " for p in self.pre)
+        after = "".join(f" → {p.describe()}" for p in self.post)
+        return f"{fused}convolve {self.kernel.shape[0]}x{self.kernel.shape[1]}{after}"
 
-    def _draw(self, gl, source, kernel: np.ndarray, out: Surface) -> None:
+    def _draw(self, gl, source, kernel: np.ndarray, out: Surface, pre=(), post=(), storage: str = "f1") -> None:
         center_weight, offsets, weights = taps(kernel, (source.width, source.height))
         n = len(weights)
         if 2 * n + 8 > gl.max_uniform_vectors:
             raise ParameterError(f"kernel {self.kernel.shape[0]}x{self.kernel.shape[1]} has {n} non-zero taps, more "
                                  f"than this GL's {gl.max_uniform_vectors} fragment uniform vectors allow")
-        prog = gl.program("convolution", {"KERNEL_SIZE": n})
+        prog = gl.program("convolution", {"KERNEL_SIZE": n, **point_defines(pre, post, storage, kernel=True)})
         set_sampling(source, "nearest", self.wrap)
         uniforms = {"center_weight": center_weight}
+        set_point_params(prog, [*pre, *post])
         if n:
             # Flat arrays: a (2, 2) offsets array must not be taken for a matrix and transposed.
             uniforms.update(offsets=offsets.ravel(), weights=weights)
@@ -214,12 +221,12 @@ class Convolution(Pass):
     def apply(self, gl, sources, out, pool):
         src = sources[0]
         if self._parts is None:
-            self._draw(gl, src, self.kernel, out)
+            self._draw(gl, src, self.kernel, out, self.pre, self.post, out.dtype)
             return
         col, row = self._parts
         mid = pool.take((src.width, src.height), self.intermediate(src.dtype))
         try:
-            self._draw(gl, src, row[None, :], mid)
-            self._draw(gl, mid.texture, col[:, None], out)
+            self._draw(gl, src, row[None, :], mid, self.pre, [], out.dtype)
+            self._draw(gl, mid.texture, col[:, None], out, [], self.post, out.dtype)
         finally:
             pool.give(mid)

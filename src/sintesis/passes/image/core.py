@@ -282,6 +282,8 @@ def run_chain(gl: ImageGL, sources: Sequence[moderngl.Texture], passes: Sequence
     """
     if not passes:
         raise ParameterError("an image chain needs at least one effect")
+    from .fusion import fuse
+    passes = fuse(passes)  # per-pixel effects merged with their neighbours: fewer passes, the same pixels
     dtype = work_dtype(sources[0])
     size = (sources[0].width, sources[0].height)
     current: Surface | None = None

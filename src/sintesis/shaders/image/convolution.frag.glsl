@@ -12,8 +12,23 @@
 // Outside the image the texture's wrap mode decides what is read, as in
 // section 6.2.2: clamp to the edge, repeat, or mirrored repeat. The filter
 // acts on the colour; the opacity of the centre pixel is kept.
+//
+// A chain may fuse per-pixel effects into this pass (point.glsl): PRE_STEPS on every
+// texel read, as if they had run over the whole image first, and POST_STEPS on the result.
 
 #include "common.glsl"
+#include "point.glsl"
+
+#ifdef PRE_STEPS
+vec4 source(vec2 uv)
+{
+    vec4 c = texture(image, uv);
+    PRE_STEPS
+    return c;
+}
+#else
+#define source(uv) texture(image, uv)
+#endif
 
 #ifndef KERNEL_SIZE
 #define KERNEL_SIZE 8
@@ -27,14 +42,18 @@ uniform float weights[KERNEL_SIZE];
 
 void main()
 {
-    vec4 center = texture(image, v_texcoord);
+    vec4 center = source(v_texcoord);
     vec3 sum = center.rgb * center_weight;
 #if KERNEL_SIZE > 0
     for (int i = 0; i < KERNEL_SIZE; i++)
     {
-        vec4 texel = texture(image, v_texcoord + offsets[i]);
+        vec4 texel = source(v_texcoord + offsets[i]);
         sum += texel.rgb * weights[i];
     }
 #endif
-    frag_color = vec4(sum, center.a);
+    vec4 c = vec4(sum, center.a);
+#ifdef POST_STEPS
+    POST_STEPS
+#endif
+    frag_color = c;
 }

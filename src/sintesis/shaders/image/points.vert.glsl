@@ -1,0 +1,2 @@
+// The shared full-screen rectangle.
+#include "fullscreen.vert.glsl"
