@@ -27,15 +27,55 @@ def grid_scene(mirror_some=False):
                  lights=[Light(type="point", position=(4, 5, 8))], background=(1, 1, 1))
 
 
+def render_counting(monkeypatch, sc, min_instances=None):
+    """The image of ``sc`` from a fresh renderer, and how many instanced and single draws made it."""
+    from sintesis.gl.resources import GpuMesh
+    counts = {"instanced": 0, "single": 0}
+    real_inst, real_single = GpuMesh.render_instanced, GpuMesh.render
+
+    def inst(self, *a, **k):
+        counts["instanced"] += 1
+        return real_inst(self, *a, **k)
+
+    def single(self, *a, **k):
+        counts["single"] += 1
+        return real_single(self, *a, **k)
+    with monkeypatch.context() as m:
+        m.setattr(GpuMesh, "render_instanced", inst)
+        m.setattr(GpuMesh, "render", single)
+        if min_instances is not None:
+            m.setattr(batching, "MIN_INSTANCES", min_instances)
+        with Renderer(96, 96) as r:  # a fresh renderer: no batching plan kept from another run
+            return r.render(sc), counts
+
+
 @pytest.mark.parametrize("mirror_some", [False, True])
 def test_instanced_equals_single_draws(monkeypatch, mirror_some):
     sc = grid_scene(mirror_some)
-    with Renderer(96, 96) as r:
-        instanced = r.render(sc)
-        monkeypatch.setattr(batching, "MIN_INSTANCES", 10 ** 9)
-        single = r.render(sc)
+    instanced, n_inst = render_counting(monkeypatch, sc)
+    single, n_single = render_counting(monkeypatch, sc, min_instances=10 ** 9)
+    assert n_inst["instanced"] >= 3 and n_single == {"instanced": 0, "single": 36}
     assert np.abs(instanced.astype(int) - single.astype(int)).max() <= 1
     assert (instanced[..., :3] != 255).any(axis=-1).mean() > 0.1  # something was drawn
+
+
+def test_objects_differing_only_in_phong_terms_share_a_draw(monkeypatch):
+    """Each cube its own colour, ks and shininess: one instanced draw, each instance with its material."""
+    cube = make_primitive("cube")
+    rng = np.random.default_rng(5)
+    nodes = [Node(f"c{i}", cube, Material(shading=shading, color=tuple(rng.uniform(0.1, 1.0, 3)),
+                                          ks=tuple(rng.uniform(0, 0.8, 3)), shininess=float(rng.uniform(5, 80))),
+                  T.translate([i % 5 * 1.4 - 2.8, i // 5 * 1.4 - 2.8, 0]) @ T.rotate(0.4 * i, [1, 1, 0]) @ T.scale(0.5))
+             for i in range(25) for shading in ["phong" if i % 2 else "gouraud"]]
+    sc = Scene(nodes=nodes, camera=Camera(eye=(1, 2, 11), fovy=45), lights=[Light(type="point", position=(4, 5, 8))],
+               background=(1, 1, 1))
+    instanced, n_inst = render_counting(monkeypatch, sc)
+    single, n_single = render_counting(monkeypatch, sc, min_instances=10 ** 9)
+    assert n_inst == {"instanced": 2, "single": 0}  # one per shading
+    assert n_single["single"] == 25
+    assert np.abs(instanced.astype(int) - single.astype(int)).max() <= 1
+    colours = {tuple(c) for c in instanced[..., :3].reshape(-1, 3)[::7]}
+    assert len(colours) > 50  # 25 different materials, shaded
 
 
 def test_vectorised_normal_matrices_equal_the_single_one():

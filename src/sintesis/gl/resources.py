@@ -63,9 +63,13 @@ class GpuMesh:
                        for a in program.attributes
                        if a.removeprefix("in_") in self.buffers]
             active = set(program.attributes)
-            fmt = ("16f" if "in_instance_model" in active else "16x4") + " " + \
-                  ("9f" if "in_instance_normal" in active else "9x4") + "/i"
-            names = [n for n in ("in_instance_model", "in_instance_normal") if n in active]
+            # Per instance: model (16 floats), normal matrix (9), and with INSTANCE_MATERIAL the
+            # material's ka (3), kd (3), ks and shininess (4): common/instancing.glsl.
+            layout = [("in_instance_model", 16), ("in_instance_normal", 9)]
+            if active & {"in_instance_ka", "in_instance_kd", "in_instance_ks"}:
+                layout += [("in_instance_ka", 3), ("in_instance_kd", 3), ("in_instance_ks", 4)]
+            fmt = " ".join(f"{n}f" if a in active else f"{n}x4" for a, n in layout) + "/i"
+            names = [a for a, _ in layout if a in active]
             content.append((instance_buffer, fmt, *names))
             v = self.ctx.vertex_array(program.gl, content, self.index, index_element_size=4)
             self.vaos[key] = v

@@ -25,11 +25,21 @@ _TRIANGLES = ("triangles", "triangle_strip", "triangle_fan")
 
 
 def material_key(m) -> tuple:
-    """What makes two materials draw identically (materials are rebuilt per object by the loader)."""
-    return (m.shading, m.color, m.ka, m.kd, m.ks, m.shininess, m.alpha, m.blend, m.double_sided,
+    """What makes two materials draw with the same program and state (the loader rebuilds them per object).
+
+    A lit material's Phong terms (ka, kd, ks, shininess) are left out: objects that differ
+    only in them share an instanced draw, each instance with its own (:func:`phong_terms`).
+    """
+    terms = None if m.lit else (m.color, m.ka, m.kd, m.ks, m.shininess)
+    return (m.shading, terms, m.alpha, m.blend, m.double_sided,
             m.vertex_colors, m.wireframe, tuple(id(t.get("texture", t)) if isinstance(t, dict) else id(t)
                                                  for t in m.textures),
             tuple((k, _feature_key(v)) for k, v in sorted(m.features.items())))
+
+
+def phong_terms(m) -> tuple:
+    """ka, kd, ks and shininess of a lit material: 10 numbers, an instance's share of the material."""
+    return (*m.ka, *m.kd, *m.ks, float(m.shininess))
 
 
 def _feature_key(v):
@@ -61,6 +71,10 @@ class _Group:
         self.models = models[idx]
         n = len(idx)
         self.model_columns = np.ascontiguousarray(self.models.transpose(0, 2, 1).reshape(n, 16), dtype=np.float32)
+        # Lit objects whose Phong terms differ carry them per instance (INSTANCE_MATERIAL).
+        terms = {phong_terms(it.material) for it in self.items} if self.first.material.lit else set()
+        self.material_columns = (np.array([phong_terms(it.material) for it in self.items], dtype=np.float32)
+                                 if len(terms) > 1 else None)
         self._view: bytes | None = None
         self._data: bytes = b""
 
@@ -69,10 +83,12 @@ class _Group:
         key = np.asarray(view, dtype=np.float32).tobytes()
         if key != self._view:
             n = len(self.models)
-            data = np.empty((n, 25), dtype=np.float32)
+            data = np.empty((n, 25 if self.material_columns is None else 35), dtype=np.float32)
             data[:, :16] = self.model_columns
             mv = np.asarray(view, dtype=np.float64) @ self.models
-            data[:, 16:] = normal_matrices(mv).transpose(0, 2, 1).reshape(n, 9)
+            data[:, 16:25] = normal_matrices(mv).transpose(0, 2, 1).reshape(n, 9)
+            if self.material_columns is not None:
+                data[:, 25:] = self.material_columns
             self._view, self._data = key, data.tobytes()
         return self._data
 
@@ -151,7 +167,10 @@ def _has_feature_program(material) -> bool:
 def _draw_instanced(renderer, group: _Group, frame, state: dict) -> None:
     from ..gl.state import gl_state
     item = group.first
-    prog = renderer.material_program(item, {"INSTANCED": True}, frame)
+    defines = {"INSTANCED": True}
+    if group.material_columns is not None:
+        defines["INSTANCE_MATERIAL"] = True
+    prog = renderer.material_program(item, defines, frame)
     data = group.instance_data(frame.view)
     gpu = renderer.meshes.get(item.mesh)
     buf = _instance_buffer(renderer, id(item.mesh), prog, len(data))

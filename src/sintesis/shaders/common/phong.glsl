@@ -9,7 +9,11 @@ struct Material {
     float shininess;  // α of eq 5.4 (Table 5.1's value × 128, see Errata)
 };
 
+#ifdef INSTANCE_MATERIAL
+Material material;  // this instance's, set at the top of main (common/instancing.glsl)
+#else
 uniform Material material;
+#endif
 // Parallel projection: the viewer is at infinity along +Z (eye space). ORTHOGRAPHIC (0 or 1)
 // fixes it when the program is built (render/renderer.py); without it, it is a uniform.
 #ifdef ORTHOGRAPHIC

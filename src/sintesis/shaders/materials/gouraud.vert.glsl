@@ -25,6 +25,9 @@ out vec2 v_texcoord;
 #endif
 
 void main() {
+#ifdef INSTANCE_MATERIAL
+    material = instance_material();
+#endif
     vec4 W = MODEL * vec4(in_position, 1.0);
     apply_clip_plane(W);
     vec4 P = view * W;

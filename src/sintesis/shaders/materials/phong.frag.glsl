@@ -44,10 +44,18 @@ in vec2 v_texcoord;
 #endif
 
 uniform float alpha;
+#ifdef INSTANCE_MATERIAL
+flat in vec3 v_ka;
+flat in vec3 v_kd;
+flat in vec4 v_ks;
+#endif
 
 out vec4 frag_color;
 
 void main() {
+#ifdef INSTANCE_MATERIAL
+    material = Material(v_ka, v_kd, v_ks.rgb, v_ks.a);
+#endif
 #ifdef LATTICE
     lattice_discard(UV);  // Listing 8.3
 #endif

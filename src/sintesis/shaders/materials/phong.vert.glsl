@@ -1,4 +1,5 @@
 // Phong shading (Listing 5.3): normal and position interpolated, lighting per fragment.
+#include "common/phong.glsl"
 #include "common/texturing.glsl"
 #include "common/switches.glsl"
 
@@ -26,6 +27,11 @@ out vec2 v_texcoord;
 #endif
 #ifdef SOLID_TEXTURE
 out vec3 v_object;     // object-space position: the solid texture's coordinates (Listing 8.4)
+#endif
+#ifdef INSTANCE_MATERIAL
+flat out vec3 v_ka;
+flat out vec3 v_kd;
+flat out vec4 v_ks;  // rgb: ks, a: shininess
 #endif
 #ifdef BUMP
 in vec4 in_tangent;    // xyz: direction of +s, w: handedness (geometry/tangents.py)
@@ -55,6 +61,12 @@ void main() {
 #ifdef BUMP
     v_tangent = mat3(view * MODEL) * in_tangent.xyz;
     v_handedness = determinant(mat3(MODEL)) < 0.0 ? -in_tangent.w : in_tangent.w;  // a mirror flips it
+#endif
+#ifdef INSTANCE_MATERIAL
+    Material m = instance_material();
+    v_ka = m.ka;
+    v_kd = m.kd;
+    v_ks = vec4(m.ks, m.shininess);
 #endif
     gl_Position = projection * P;
 }
