@@ -95,6 +95,7 @@ nav:
   - Book map: book-map.md
   - Gallery: gallery.md
   - Notebooks: notebooks.md
+  - Performance: performance.md
   - Reference:
       - Scene files: reference/scene-file.md
       - Command line: reference/cli.md

@@ -177,6 +177,7 @@ def render_plan() -> list[tuple[str, str, str, list | None]]:
         ("W2", "floor", "per-object", None), ("W2", "floor", "instanced", None),
         ("W2", "floor", "sintesis-glsl", None), ("W2", "sintesis", "api", None), ("W2", "sintesis", "api-view", None),
         ("W2", "sintesis", "scene-file", None), ("W2", "sintesis", "api-materials", None),
+        ("W2", "sintesis", "api-unbatched", None),
         ("W2", "pyvista", "actors", None), ("W2", "pyrender", "nodes", forced), ("W2", "pyrender", "instanced", forced),
         ("W3", "floor", "minimal", None), ("W3", "sintesis", "api", None), ("W3", "sintesis", "api-view", None), ("W3", "pyvista", "actors", None),
         ("W3", "pyrender", "default", forced),

@@ -176,7 +176,7 @@ def profile_section(data: Path, out: Path, frames: int) -> list[str]:
     print("  profile of W2 through sintesis")
     lines = ["## Where sintesis's time goes in W2 (2,000 cubes, no MSAA, colour)", ""]
     peer = br.PEERS / "sintesis_peer.py"
-    for variant in ("api", "api-materials"):
+    for variant in ("api", "api-unbatched"):
         prof, pyi = out / f"profile_W2_{variant}.prof", out / f"profile_W2_{variant}.txt"
         cmd = [sys.executable, str(peer), "--workload", "W2", "--data", str(data), "--frames", str(frames),
                "--reps", "1", "--max-seconds", "60", "--variant", variant, "--profile", str(prof),
@@ -237,7 +237,8 @@ Contenders, all over headless EGL on the same GL, each in its own process, on th
   built with `Scene`/`Node`/`Material`/`Light`/`Camera`; `api-view`: the same, read with `copy=False`;
   `scene-file`: the same cubes loaded from a generated TOML (transforms as operation lists, without
   expressions, so the scene is static and flattened once); `api-materials`: each cube its own material (shininess
-  40 + i·10⁻⁶, invisible) so no two objects share a draw.
+  40 + i·10⁻⁶, invisible): one instanced draw with per-instance materials; `api-unbatched`: `api` with
+  automatic instancing off (`batching.MIN_INSTANCES` raised), one draw per object.
 - **pyvista**: `pyvista.Plotter(off_screen=True, lighting="none")` with VTK actors (one shared mapper for the
   cubes, a user matrix each), VTK's Phong, back faces culled; each frame `render_window.Render()` then
   `GetRGBACharPixelData` / `GetZbufferData`. Runs on EGL with `VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow`

@@ -1,9 +1,10 @@
 """Where sintesis's time per object goes in W2 (2,000 cubes), each step timed on its own, no profiler.
 
-Builds the W2 scene through the API with one material per cube (so every
-object is its own draw, the ``api-materials`` variant), draws one frame, then times, over the
+Builds the W2 scene through the API with one material per cube, draws one frame, then times, over the
 2,000 draw items of that frame (best of 5 loops, µs per object), every step
-that ``Renderer.draw_item`` takes for an opaque Phong object, called the way
+that ``Renderer.draw_item`` takes for an opaque Phong object drawn on its own (objects
+that cannot be instanced: those of a technique's own program, or groups of fewer than
+``batching.MIN_INSTANCES``), called the way
 it calls them, plus the per-frame steps (collect, lights, clear, readback).
 The renderer is only read, never changed. Prints one JSON line.
 """

@@ -2,9 +2,11 @@
 
 Variants: ``api`` (the scene built with ``Scene``/``Node``/``Material``/``Light``/``Camera``)
 and, for W2, ``scene-file`` (the same cubes read from a generated TOML by
-``load_scene``: each object's transform is a list of operations evaluated per
-frame) and ``api-materials`` (each cube its own material, shininess 40 + i·10⁻⁶,
-invisible, so that no two objects can share a draw: the one-draw-per-object path);
+``load_scene``: each object's transform is a list of operations, with no
+expression, so the scene is static), ``api-materials`` (each cube its own material,
+shininess 40 + i·10⁻⁶, invisible: one instanced draw with per-instance materials) and
+``api-unbatched`` (``api`` with automatic instancing turned off,
+``batching.MIN_INSTANCES`` raised: the one-draw-per-object path);
 ``api-view`` is ``api`` reading with ``copy=False`` (a view of the renderer's readback
 buffer, as the floor reads, instead of a fresh array). Depth is
 ``renderer.target.read_depth()`` (with MSAA, from the resolve ``render()`` made).
@@ -57,7 +59,10 @@ def main() -> None:
     if variant == "scene-file":
         scene = load_scene(args.data / f"{args.workload.lower()}.toml")
     else:
-        scene = build_api_scene(args.workload, args.data, own_materials=variant == "api-materials")  # api, api-view
+        scene = build_api_scene(args.workload, args.data, own_materials=variant == "api-materials")
+    if variant == "api-unbatched":
+        from sintesis.render import batching
+        batching.MIN_INSTANCES = 10 ** 9
     w, h = WORKLOADS[args.workload]["size"]
     renderer = Renderer(w, h, samples=args.samples)
     target = renderer.target
