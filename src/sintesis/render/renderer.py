@@ -28,6 +28,7 @@ from ..gl.state import gl_state
 from ..gl.target import RenderTarget
 from ..scene.camera import Camera
 from ..scene.scene import DrawItem, Scene, View
+from ..scene.revision import current as revision
 from .lights import BLOCK_SIZE, MAX_LIGHTS, TYPES as LIGHT_TYPE_CODES, pack_lights
 
 LIGHTS_BINDING = 0
@@ -230,8 +231,7 @@ class Renderer:
         for key, fn in sorted(SCENE_PASSES, key=_pass_rank):
             if key in frame.scene.extras:
                 fn(self, frame)
-        opaque = [it for it in frame.items if not it.material.transparent and it.id not in drawn]
-        transparent = [it for it in frame.items if it.material.transparent and it.id not in drawn]
+        opaque, transparent, wireframes = _sorted_items(frame, drawn)
         depth = frame.scene.depth_test
         # Objects that share a mesh and a material are drawn together, instanced.
         self.draw_batched(opaque, frame, depth_test=depth)
@@ -240,10 +240,9 @@ class Renderer:
         for key, fn in LATE_PASSES:
             if key in frame.scene.extras:
                 fn(self, frame)
-        for it in frame.items:
-            if it.material.wireframe is not None and it.mesh.mode in _TRIANGLE_MODES:
-                self.draw_item(it, frame, program=self.program_for("unlit"), color=it.material.wireframe,
-                               depth_test=depth, wireframe=True)
+        for it in wireframes:
+            self.draw_item(it, frame, program=self.program_for("unlit"), color=it.material.wireframe,
+                           depth_test=depth, wireframe=True)
 
     def draw_batched(self, items: list[DrawItem], frame: Frame, pre: np.ndarray | None = None, **state) -> None:
         """Draw many items: one instanced draw per (mesh, material, winding) group, single draws for the rest.
@@ -386,6 +385,25 @@ class Renderer:
     def _bind_textures(self, prog: Program, m) -> None:
         from .textures import bind_material_textures  # chapter 6
         bind_material_textures(self, prog, m)
+
+
+def _sorted_items(frame: Frame, drawn: set[int]) -> tuple[list, list, list]:
+    """The frame's opaque and transparent items not drawn by a pass yet, and those with a wireframe overlay.
+
+    Kept on the scene while its graph does not change (:mod:`sintesis.scene.revision`), as
+    ``Scene.collect`` keeps its items: the same items sort the same way.
+    """
+    items = frame.items
+    cached = frame.scene.__dict__.get("_sorted_items")
+    if not drawn and cached is not None and cached[0] == revision() and cached[1] == items:  # identity compare
+        return cached[2]
+    opaque = [it for it in items if not it.material.transparent and it.id not in drawn]
+    transparent = [it for it in items if it.material.transparent and it.id not in drawn]
+    wireframes = [it for it in items if it.material.wireframe is not None and it.mesh.mode in _TRIANGLE_MODES]
+    result = (opaque, transparent, wireframes)
+    if not drawn:
+        frame.scene.__dict__["_sorted_items"] = (revision(), list(items), result)
+    return result
 
 
 def driver_message(exc: Exception) -> str:
