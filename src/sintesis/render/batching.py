@@ -71,10 +71,11 @@ class _Group:
         self.models = models[idx]
         n = len(idx)
         self.model_columns = np.ascontiguousarray(self.models.transpose(0, 2, 1).reshape(n, 16), dtype=np.float32)
-        # Lit objects whose Phong terms differ carry them per instance (INSTANCE_MATERIAL).
-        terms = {phong_terms(it.material) for it in self.items} if self.first.material.lit else set()
+        # Lit objects carry their Phong terms per instance (INSTANCE_MATERIAL), so materials that differ
+        # only in them share the draw. Even when all are equal this is the faster form on llvmpipe
+        # (flat inputs against the material uniforms: 13.5 against 14.5 ms a frame for W2's 2,000 cubes).
         self.material_columns = (np.array([phong_terms(it.material) for it in self.items], dtype=np.float32)
-                                 if len(terms) > 1 else None)
+                                 if self.first.material.lit else None)
         self._view: bytes | None = None
         self._data: bytes = b""
 
