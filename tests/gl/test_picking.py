@@ -238,3 +238,35 @@ def test_pixels_outside_the_image_are_one_line_errors():
     for x, y in ((64, 0), (-1, 3), (0, 64)):
         with pytest.raises(ParameterError, match="outside the 64x64 image"):
             pick(scene, x, y, 64, 64)
+
+
+def test_the_instanced_id_pass_equals_one_draw_per_object(monkeypatch):
+    """Objects sharing a mesh go through one instanced ID draw; ids, primitives, instances and depth are those
+    of the one-draw-per-object pass, with mirrored, two-sided, unpickable and overlapping objects among them."""
+    from sintesis import transforms as T
+    from sintesis.render import batching
+    cube = make_primitive("cube")
+    rng = np.random.default_rng(8)
+    nodes = []
+    for i in range(40):
+        m = T.translate(rng.uniform(-3, 3, 3)) @ T.rotate(rng.uniform(0, 6), rng.uniform(-1, 1, 3)) @ T.scale(0.6)
+        if i % 5 == 0:
+            m = m @ T.scale([-1, 1, 1])  # a mirroring matrix: its faces wind the other way
+        mat = Material(shading="phong", color=(0.5, 0.5, 0.5), double_sided=(i % 7 == 0))
+        nodes.append(Node(f"c{i}", cube, mat, m, pickable=(i % 9 != 0)))
+    scene = Scene(nodes=nodes, camera=Camera(eye=(0, 0, 12), fovy=50), size=(96, 96))
+    calls = []
+    from sintesis.gl.resources import GpuMesh
+    real = GpuMesh.render_instanced
+    monkeypatch.setattr(GpuMesh, "render_instanced", lambda self, *a, **k: (calls.append(1), real(self, *a, **k))[1])
+    with Renderer(96, 96) as r:
+        inst = Picker(r).id_buffer(scene)
+    assert calls  # the instanced path ran
+    monkeypatch.setattr(batching, "MIN_INSTANCES", 10 ** 9)
+    with Renderer(96, 96) as r:
+        single = Picker(r).id_buffer(scene)
+    for a, b in ((inst.ids, single.ids), (inst.primitive, single.primitive), (inst.instance, single.instance)):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_allclose(inst.depth, single.depth, atol=1e-6)
+    seen = set(np.unique(inst.ids)) - {0}
+    assert len(seen) > 15 and not seen & {i + 1 for i in range(40) if i % 9 == 0}  # unpickable: background

@@ -9,6 +9,7 @@ constant default, so one program serves meshes with and without colours.
 from __future__ import annotations
 
 import weakref
+from typing import Sequence
 
 import moderngl
 import numpy as np
@@ -54,8 +55,14 @@ class GpuMesh:
             self.vaos[key] = v
         return v
 
-    def vao_instanced(self, program: Program, instance_buffer: moderngl.Buffer) -> moderngl.VertexArray:
-        """A vertex array with per-instance model (mat4) and normal (mat3) matrices from one buffer."""
+    def vao_instanced(self, program: Program, instance_buffer: moderngl.Buffer,
+                      layout: Sequence[tuple[str, str]] | None = None) -> moderngl.VertexArray:
+        """A vertex array with per-instance attributes from one buffer.
+
+        ``layout``: (attribute, moderngl format of one instance's share, e.g. ``"16f"``, ``"1u"``)
+        in buffer order; by default the model (mat4) and normal (mat3) matrices, and with
+        INSTANCE_MATERIAL the Phong terms. Attributes the program does not use are skipped over.
+        """
         key = (id(program.gl), id(instance_buffer))
         v = self.vaos.get(key)
         if v is None:
@@ -65,10 +72,11 @@ class GpuMesh:
             active = set(program.attributes)
             # Per instance: model (16 floats), normal matrix (9), and with INSTANCE_MATERIAL the
             # material's ka (3), kd (3), ks and shininess (4): common/instancing.glsl.
-            layout = [("in_instance_model", 16), ("in_instance_normal", 9)]
-            if active & {"in_instance_ka", "in_instance_kd", "in_instance_ks"}:
-                layout += [("in_instance_ka", 3), ("in_instance_kd", 3), ("in_instance_ks", 4)]
-            fmt = " ".join(f"{n}f" if a in active else f"{n}x4" for a, n in layout) + "/i"
+            if layout is None:
+                layout = [("in_instance_model", "16f"), ("in_instance_normal", "9f")]
+                if active & {"in_instance_ka", "in_instance_kd", "in_instance_ks"}:
+                    layout += [("in_instance_ka", "3f"), ("in_instance_kd", "3f"), ("in_instance_ks", "4f")]
+            fmt = " ".join(f if a in active else f"{f[:-1]}x4" for a, f in layout) + "/i"
             names = [a for a, _ in layout if a in active]
             content.append((instance_buffer, fmt, *names))
             v = self.ctx.vertex_array(program.gl, content, self.index, index_element_size=4)
@@ -76,11 +84,11 @@ class GpuMesh:
         return v
 
     def render_instanced(self, program: Program, instance_buffer: moderngl.Buffer, instances: int,
-                         mode: int | None = None) -> None:
+                         mode: int | None = None, layout: Sequence[tuple[str, str]] | None = None) -> None:
         from .state import primitive_restart
         if self.restart:
             primitive_restart(True)
-        self.vao_instanced(program, instance_buffer).render(mode if mode is not None else self.mode,
+        self.vao_instanced(program, instance_buffer, layout).render(mode if mode is not None else self.mode,
                                                            vertices=self.count, instances=instances)
         if self.restart:
             primitive_restart(False)

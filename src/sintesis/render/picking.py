@@ -237,6 +237,59 @@ def draw_ids(renderer: Renderer, frame: Frame, item: DrawItem, object_id: int, i
                        uniforms={"object_id": int(object_id), "instance_step": tuple(float(v) for v in instance_step)})
 
 
+def draw_id_pass(renderer: Renderer, frame: Frame, items: Sequence[DrawItem]) -> None:
+    """Every item in its ID colour: objects that share a mesh (and culling) in one instanced draw.
+
+    Unpickable objects still hide what is behind them: they are drawn as background.
+    """
+    from .batching import MIN_INSTANCES
+    if not items:
+        return
+    models = np.stack([it.model for it in items])
+    mirrored = np.linalg.det(models[:, :3, :3].astype(np.float64)) < 0
+    groups: dict[tuple, list[int]] = {}
+    for i, it in enumerate(items):
+        m = it.material
+        point_size = float(m.features.get("point_size", 4.0)) if m.features else 4.0
+        key = (id(it.mesh), m.double_sided, bool(mirrored[i]), point_size)
+        groups.setdefault(key, []).append(i)
+    for (_, double_sided, flip, point_size), idx in groups.items():
+        if len(idx) < MIN_INSTANCES:
+            for i in idx:
+                it = items[i]
+                draw_ids(renderer, frame, it, it.id if it.node.pickable else BACKGROUND)
+            continue
+        _draw_ids_instanced(renderer, frame, [items[i] for i in idx], models[idx], double_sided, flip, point_size)
+
+
+_ID_LAYOUT = (("in_instance_model", "16f"), ("in_instance_id", "1u"))
+
+
+def _draw_ids_instanced(renderer: Renderer, frame: Frame, group: list[DrawItem], models: np.ndarray,
+                        double_sided: bool, mirrored: bool, point_size: float) -> None:
+    from ..gl.state import gl_state
+    from .batching import _instance_buffer
+    ids = np.array([it.id if it.node.pickable else BACKGROUND for it in group], dtype=np.uint32)
+    if ids.max() > MAX_ID:
+        raise ParameterError(f"picking ID {int(ids.max())} does not fit in 24 bits (at most {MAX_ID} objects)")
+    n = len(group)
+    data = np.empty((n, 17), dtype=np.float32)
+    data[:, :16] = models.transpose(0, 2, 1).reshape(n, 16)  # column-major for GL
+    data.view(np.uint32)[:, 16] = ids
+    prog = renderer.shaders.get(PROGRAM, {"INSTANCED": True})
+    first = group[0]
+    buf = _instance_buffer(renderer, ("picking", id(first.mesh)), prog, data.nbytes)
+    buf.write(data.tobytes())
+    prog.set_if_present("view", frame.view)
+    prog.set_if_present("projection", frame.projection)
+    prog.set_if_present("point_size", point_size)
+    cull = not double_sided and first.mesh.mode in ("triangles", "triangle_strip", "triangle_fan")
+    with gl_state(renderer.ctx, framebuffer=frame.target.fbo, blend=None, cull=cull,
+                  front_face="cw" if mirrored else "ccw"):
+        renderer.ctx.viewport = frame.viewport
+        renderer.meshes.get(first.mesh).render_instanced(prog, buf, n, layout=_ID_LAYOUT)
+
+
 def _covering(frame: Frame, scissor: tuple[int, int, int, int]) -> list[DrawItem]:
     """The items whose projected bounding box may touch the scissor rectangle (conservative).
 
@@ -246,8 +299,10 @@ def _covering(frame: Frame, scissor: tuple[int, int, int, int]) -> list[DrawItem
     items = frame.items
     if not items:
         return []
-    lo = np.array([it.mesh.bounds()[0] for it in items], np.float64)
-    hi = np.array([it.mesh.bounds()[1] for it in items], np.float64)
+    bounds = {id(it.mesh): it.mesh for it in items}
+    bounds = {k: mesh.bounds() for k, mesh in bounds.items()}  # once per mesh: many objects share one
+    lo = np.array([bounds[id(it.mesh)][0] for it in items], np.float64)
+    hi = np.array([bounds[id(it.mesh)][1] for it in items], np.float64)
     corners = np.stack([np.stack([np.where(k & 1, hi[:, 0], lo[:, 0]), np.where(k & 2, hi[:, 1], lo[:, 1]),
                                   np.where(k & 4, hi[:, 2], lo[:, 2]), np.ones(len(items))], -1)
                         for k in range(8)], 1)                                  # (N, 8, 4)
@@ -312,9 +367,7 @@ class Picker:
                 else:
                     ctx.scissor = frame.viewport
                 items = frame.items if scissor is None else _covering(frame, scissor)
-                for it in items:
-                    # Unpickable objects still hide what is behind them: drawn as background.
-                    draw_ids(r, frame, it, it.id if it.node.pickable else BACKGROUND)
+                draw_id_pass(r, frame, items)
         finally:
             ctx.scissor = None
             gl.glEnable(_GL_DITHER)
