@@ -43,6 +43,8 @@ SCRIPTS = {"floor": "floor_moderngl.py", "sintesis": "sintesis_peer.py", "pyrend
            "pyvista": "pyvista_peer.py"}
 CONFIGS = [(0, False), (0, True), (4, False), (4, True)]  # (MSAA samples, depth readback)
 N_CUBES = 2000
+# W3's frames take about 2 ms: 30 of them are too short a run to rise above the machine's noise.
+W3_FRAMES_FACTOR = 10
 
 sys.path.insert(0, str(PEERS))
 from _common import KD, KS, LIGHT_RGB, SHININESS, WORKLOADS, BACKGROUND, FOVY, NEAR, FAR  # noqa: E402
@@ -140,7 +142,8 @@ def run_contender(contender: str, workload: str, data: Path, opts: Options, samp
                   variant: str = "", save: Path | None = None, extra: list[str] = ()) -> dict:
     """Run one contender in its own process; its result (the JSON of its last stdout line) or an error."""
     cmd = [PYTHON, str(PEERS / SCRIPTS[contender]), "--workload", workload, "--data", str(data),
-           "--samples", str(samples), "--frames", str(opts.frames), "--reps", "1",
+           "--samples", str(samples), "--frames", str(opts.frames * W3_FRAMES_FACTOR if workload == "W3" else opts.frames),
+           "--reps", "1",
            "--max-seconds", str(opts.max_seconds), "--min-frames", str(opts.min_frames), *extra]
     if depth:
         cmd.append("--depth")

@@ -215,7 +215,7 @@ def profile_section(data: Path, out: Path, frames: int) -> list[str]:
 # --- the report -----------------------------------------------------------------------------
 NOTES = """\
 How to read the tables. **fps** is the better of the runs (each run: up to {frames} frames drawn and read back,
-stopping early after {secs:g} s; the first frame, with shader compilation and uploads, is timed apart as
+{w3frames} for W3, stopping early after {secs:g} s; the first frame, with shader compilation and uploads, is timed apart as
 **first frame**). **÷ floor** is the contender's time per frame over the floor's (the floor doing the same
 draws: `minimal`, or `per-object` for W2); below 1 is faster than the floor. **÷ sintesis** is over sintesis
 through its Python API. **CPU ms/frame** is the contender process's CPU time per frame, all threads (on llvmpipe the rasteriser's
@@ -323,7 +323,7 @@ def main(argv: list[str] | None = None) -> int:
             *machine(gl),
             f"- Load average (1 min) at the start {load0[0]:.1f}, at the end {load1[0]:.1f}: other work shared "
             "the cores, so single numbers are noisy; compare ratios within one group, and the runs column.", "",
-            NOTES.format(frames=opts.frames, secs=opts.max_seconds, w1="10⁶", n=br.N_CUBES), ""]
+            NOTES.format(frames=opts.frames, w3frames=opts.frames * br.W3_FRAMES_FACTOR, secs=opts.max_seconds, w1="10⁶", n=br.N_CUBES), ""]
     text = "\n".join(head + sections).rstrip() + "\n"
     args.results.parent.mkdir(parents=True, exist_ok=True)
     tmp_path = args.results.with_suffix(".md.tmp")

@@ -4,10 +4,12 @@ A scene of 2,000 cubes written as 2,000 objects is 2,000 draws for the book's
 method; here objects whose mesh, material and winding (the sign of the model
 matrix's determinant) are the same become one ``glDrawElementsInstanced``
 call, with each object's model matrix and normal matrix as per-instance
-attributes (``common/instancing.glsl``). Nothing the scene file says changes,
-and each object keeps its own picking ID (picking draws one by one).
-Per-frame work is numpy over all objects at once: no Python per vertex and
-only a few numpy calls per group.
+attributes (``common/instancing.glsl``), and lit objects whose materials
+differ only in their Phong terms carry those per instance too. Nothing the
+scene file says changes, and each object keeps its own picking ID (the ID
+pass instances the same way, ``render/picking.py``). The grouping is a plan
+kept while the scene graph's revision stands (``scene/revision.py``): a
+static scene costs a few numpy calls per group and frame, nothing per object.
 """
 
 from __future__ import annotations

@@ -66,7 +66,14 @@ class Camera:
                 raise ParameterError("camera: ortho needs left ≠ right and bottom ≠ top")
 
     def view_matrix(self) -> np.ndarray:
-        return T.look_at(self.eye, self.target, self.up)
+        """Eq 4.1's matrix for eye, target and up (computed again only when one of them changes)."""
+        key = (self.eye, self.target, self.up)
+        if not all(type(v) is tuple for v in key):
+            return T.look_at(*key)
+        cached = self.__dict__.get("_view")
+        if cached is None or cached[0] != key:
+            cached = self.__dict__["_view"] = (key, T.look_at(*key))
+        return cached[1].copy()
 
     def projection_matrix(self, aspect: float) -> np.ndarray:
         if self.projection == "perspective":
