@@ -12,12 +12,7 @@ flat in vec3 v_color;
 #else
 in vec3 v_color;
 #endif
-#if HAS_TEXCOORD
-in vec2 v_texcoord;
-#define UV v_texcoord
-#else
-#define UV vec2(0.0)
-#endif
+#include "common/texcoord_in.glsl"
 
 uniform float alpha;
 

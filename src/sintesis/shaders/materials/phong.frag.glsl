@@ -36,12 +36,7 @@ in vec3 v_color;
 #else
 #define VERTEX_COLOR_RGB vec3(1.0)
 #endif
-#if HAS_TEXCOORD
-in vec2 v_texcoord;
-#define UV v_texcoord
-#else
-#define UV vec2(0.0)
-#endif
+#include "common/texcoord_in.glsl"
 
 uniform float alpha;
 #ifdef INSTANCE_MATERIAL

@@ -12,12 +12,7 @@ in vec3 v_object;
 #endif
 
 in vec4 v_color;
-#if HAS_TEXCOORD
-in vec2 v_texcoord;
-#define UV v_texcoord
-#else
-#define UV vec2(0.0)
-#endif
+#include "common/texcoord_in.glsl"
 out vec4 frag_color;
 
 void main() {
