@@ -130,3 +130,13 @@ def test_multisampled_depth_reads_the_resolve():
     assert 0.02 < covered.mean() < 0.9
     inner = covered & np.roll(covered, 1, 0) & np.roll(covered, -1, 0) & np.roll(covered, 1, 1) & np.roll(covered, -1, 1)
     assert np.abs(d4[inner] - d0[inner]).max() < 1e-3  # away from edges the resolved depth is the surface's
+
+
+def test_copies_and_pickles_carry_no_per_frame_cache():
+    import pickle
+    sc = cubes_scene()
+    sc.collect()
+    assert "_collect_cache" in sc.__dict__
+    for other in (copy.deepcopy(sc), pickle.loads(pickle.dumps(sc))):
+        assert "_collect_cache" not in other.__dict__ and isinstance(other.nodes, revision.TrackedList)
+        assert len(other.collect()) == 12

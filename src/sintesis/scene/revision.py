@@ -30,8 +30,19 @@ def advance() -> None:
     _counter[0] += 1
 
 
+# What Scene keeps between frames under a revision number: meaningless in another process
+# (another counter), so never pickled or copied.
+_CACHES = ("_collect_cache", "_sorted_items")
+
+
 class Tracked:
     """Dataclass mixin: assigning any public field advances the revision."""
+
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        for k in _CACHES:
+            state.pop(k, None)
+        return state
 
     def __setattr__(self, name: str, value: Any) -> None:
         if name[0] != "_":
