@@ -27,7 +27,6 @@ RENDERBUFFER_SAMPLES = 0x8CAB
 
 def _renderbuffer_samples(glo: int) -> int:
     """The sample count the driver really gave a renderbuffer (GL_RENDERBUFFER_SAMPLES)."""
-    import ctypes
     gl = glc.lib()
     value = ctypes.c_int(0)
     gl.glBindRenderbuffer(glc.RENDERBUFFER, glo)
@@ -42,6 +41,17 @@ def default_framebuffer(ctx: moderngl.Context) -> moderngl.Framebuffer:
     if key not in _DEFAULT_FBO:
         _DEFAULT_FBO[key] = ctx.detect_framebuffer(0) if ctx.screen is None else ctx.screen
     return _DEFAULT_FBO[key]
+
+
+def unbind_before_delete(ctx: moderngl.Context, glos) -> None:
+    """Bind the default framebuffer if moderngl's current one is among ``glos``, about to be deleted.
+
+    moderngl rebinds its "current" framebuffer after creating others; binding a deleted name
+    later is GL_INVALID_OPERATION, so it must never be left pointing at one.
+    """
+    current = getattr(ctx, "fbo", None)
+    if current is not None and current.glo in glos:
+        default_framebuffer(ctx).use()
 
 
 class RenderTarget:
@@ -183,11 +193,7 @@ class RenderTarget:
                     obj.release()
                 except Exception:
                     pass
-        # moderngl rebinds its "current" framebuffer after creating others; never leave
-        # it pointing at a name we delete (binding a deleted name is GL_INVALID_OPERATION).
-        current = getattr(self.ctx, "fbo", None)
-        if current is not None and current.glo in self._fbos:
-            default_framebuffer(self.ctx).use()
+        unbind_before_delete(self.ctx, self._fbos)
         for fb in self._fbos:
             glc.delete_framebuffer(fb)
         for rb in self._rbos:

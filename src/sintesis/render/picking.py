@@ -219,10 +219,8 @@ class PickTarget:
         return decode_ids(rgb)[::-1].copy(), pi[::-1, :, 0].copy(), pi[::-1, :, 1].copy(), d[::-1].copy()
 
     def release(self) -> None:
-        from ..gl.target import default_framebuffer
-        current = getattr(self.ctx, "fbo", None)
-        if current is not None and current.glo == self.framebuffer.glo:
-            default_framebuffer(self.ctx).use()  # never leave moderngl bound to a name we delete
+        from ..gl.target import unbind_before_delete
+        unbind_before_delete(self.ctx, (self.framebuffer.glo,))
         for o in (self.framebuffer, self.color, self.primitive, self.depth):
             o.release()
 

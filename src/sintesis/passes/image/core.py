@@ -26,7 +26,7 @@ from ...gl import _glcalls as glc
 from ...gl.context import get_context
 from ...gl.shaders import Program, ShaderLibrary
 from ...gl.state import gl_state
-from ...gl.target import default_framebuffer
+from ...gl.target import unbind_before_delete
 
 # GL enums moderngl has no name for (mirrored repeat is not in its API).
 _TEXTURE_WRAP_S, _TEXTURE_WRAP_T = 0x2802, 0x2803
@@ -156,12 +156,9 @@ class Surface:
         return out
 
     def _release_fbo(self) -> None:
-        # moderngl rebinds its current framebuffer after making others: never leave it on a
-        # deleted name (binding one is GL_INVALID_OPERATION).
         if self.fbo is None:
             return
-        if self.ctx.fbo is self.fbo:
-            default_framebuffer(self.ctx).use()
+        unbind_before_delete(self.ctx, (self.fbo.glo,))
         self.fbo.release()
         self.fbo = None
 
