@@ -96,6 +96,9 @@ nav:
   - Gallery: gallery.md
   - Notebooks: notebooks.md
   - Performance: performance.md
+  - Architecture:
+      - The layers: architecture.md
+      - Adding a technique: techniques.md
   - Reference:
       - Scene files: reference/scene-file.md
       - Command line: reference/cli.md

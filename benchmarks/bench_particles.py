@@ -32,7 +32,7 @@ REPEATS = 3
 
 def _system(n: int):
     from sintesis.animation.particles import ParticleSystem
-    from sintesis.animation.sections import ParticleSection
+    from sintesis.scene.sections.animation import ParticleSection
     s = ParticleSection(count=n, seed=1, emitter={"shape": "sphere", "radius": 0.5}, birth=[0.0, 2.0],
                         lifetime=[1.0, 2.0], loop=True, velocity={"speed": [0.5, 1.5], "spread": 60},
                         gravity=[0, -0.5, 0], color=[[1, 0.8, 0.3, 0.6], [1, 0.2, 0.0, 0.0]], size=[0.02, 0.01],

@@ -51,3 +51,17 @@ def __getattr__(name: str):
 
 def __dir__():
     return __all__
+
+
+def _register_notebook_display() -> None:
+    """Inside IPython, scenes display inline (:mod:`sintesis.notebook`); elsewhere nothing is imported."""
+    import sys
+    if "IPython" in sys.modules:
+        try:
+            from .notebook import register
+            register()
+        except Exception:  # a display hook must never break the import
+            pass
+
+
+_register_notebook_display()

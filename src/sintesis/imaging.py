@@ -1,7 +1,7 @@
 """Image processing on the GPU (chapter 9), over numpy arrays.
 
-Every effect is a fragment shader drawn over a full-screen rectangle (or a
-mesh, for warping and morphing), in ``sintesis/shaders/image/``::
+Every effect is a fragment shader drawn over a triangle that covers the
+output (or a mesh, for warping and morphing), in ``sintesis/shaders/image/``::
 
     from sintesis import imaging
     out = imaging.brightness(img, 1.6)
@@ -34,13 +34,14 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Iterator, Sequence
 
-import moderngl
 import numpy as np
 
 from .errors import ImageError, ParameterError
+from .gl.context import Framebuffer, Texture
 from .images import to_uint8
 from .passes.image import core
 from .passes.image.antialias import Fxaa, draw_lines, draw_triangles, query_samples
+from .passes.image.chain import process, texture_chain
 from .passes.image.color import GREY_WEIGHTS, Blend, Brightness, Difference, Grayscale, Negative
 from .passes.image.convolution import PRESETS, Convolution, as_kernel, even_note, parse_kernel, separate
 from .passes.image.core import Pass
@@ -102,7 +103,7 @@ def _run(images: Sequence, passes: Sequence[Pass], tile: int | None = None) -> n
         o = _Image(other, f"image {n}")
         core.check_same_size(first.array, o.array)
         arrays.append(first.like(o))
-    return first.give_back(core.process(arrays, passes, tile))
+    return first.give_back(process(arrays, passes, tile))
 
 
 # --------------------------------------------------------------------------- effects
@@ -364,7 +365,7 @@ def read_framebuffer(framebuffer, components: int = 3) -> np.ndarray:
     """Listing 9.4, first step: a framebuffer's pixels in main memory, (H, W, components) uint8.
 
     ``framebuffer`` is a :class:`~sintesis.gl.target.RenderTarget` (resolved
-    first) or a moderngl framebuffer. Rows are packed with alignment 1 (the
+    first) or a GL framebuffer. Rows are packed with alignment 1 (the
     listing's ``glPixelStorei(GL_PACK_ALIGNMENT, 1)``) and returned top row first.
     """
     from .gl.target import RenderTarget
@@ -373,10 +374,10 @@ def read_framebuffer(framebuffer, components: int = 3) -> np.ndarray:
     if isinstance(framebuffer, RenderTarget):
         framebuffer.resolve()
         fbo = framebuffer.resolve_fbo
-    elif isinstance(framebuffer, moderngl.Framebuffer):
+    elif isinstance(framebuffer, Framebuffer):
         fbo = framebuffer
     else:
-        raise ParameterError(f"expected a RenderTarget or a moderngl Framebuffer, got {type(framebuffer).__name__}")
+        raise ParameterError(f"expected a RenderTarget or a GL Framebuffer, got {type(framebuffer).__name__}")
     w, h = fbo.size
     raw = fbo.read(components=components, alignment=1)
     return np.frombuffer(raw, dtype=np.uint8).reshape(h, w, components)[::-1].copy()
@@ -392,10 +393,10 @@ def save_framebuffer(framebuffer, path) -> Path:
     return write_image(path, read_framebuffer(framebuffer, 3))
 
 
-def apply_post(image_or_texture, effects: Sequence) -> np.ndarray | moderngl.Texture:
+def apply_post(image_or_texture, effects: Sequence) -> np.ndarray | Texture:
     """Post-processing for a rendered frame: ``effects`` as in :func:`chain` (e.g. ``["fxaa"]``).
 
-    A numpy image gives a numpy image. A moderngl texture (a renderer's
+    A numpy image gives a numpy image. A GL texture (a renderer's
     resolved colour, ``RenderTarget.texture()``) is processed on the GPU
     with no download and gives a new texture the caller owns and releases;
     the source texture's filter and wrap are restored.
@@ -405,6 +406,6 @@ def apply_post(image_or_texture, effects: Sequence) -> np.ndarray | moderngl.Tex
     passes = [make_pass(s) for s in effects]
     if not passes:
         return image_or_texture
-    if isinstance(image_or_texture, moderngl.Texture):
-        return core.texture_chain(image_or_texture, passes)
+    if isinstance(image_or_texture, Texture):
+        return texture_chain(image_or_texture, passes)
     return chain(image_or_texture, passes)

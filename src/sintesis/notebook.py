@@ -1,8 +1,11 @@
 """Images inline in Jupyter (C1.6).
 
-A :class:`~sintesis.scene.Scene` displays itself (it has ``_repr_png_``); any
-other result, a rendered frame, an image-processing output, a texture, several
-images side by side, becomes displayable with :func:`show`::
+A :class:`~sintesis.scene.Scene` displays itself: when ``sintesis`` is imported
+inside IPython it registers :func:`scene_png` as the PNG formatter of scenes
+(:func:`register`; ``%load_ext sintesis.notebook`` does the same), so the scene
+data never knows about renderers. Any other result, a rendered frame, an
+image-processing output, a texture, several images side by side, becomes
+displayable with :func:`show`::
 
     from sintesis.notebook import show
     show(frame)                                      # one image
@@ -21,7 +24,41 @@ import numpy as np
 
 from .errors import ImageError
 
-__all__ = ["Shown", "show"]
+__all__ = ["Shown", "show", "scene_png", "register"]
+
+PREVIEW_SIZE = 640  # a scene's inline image is at most this wide or high
+
+
+def scene_png(scene) -> bytes:
+    """A scene rendered at its own size (at most :data:`PREVIEW_SIZE` a side), PNG-encoded."""
+    from .images import png_bytes
+    from .render.renderer import render_scene
+    w, h = scene.size
+    k = min(1.0, PREVIEW_SIZE / max(w, h))
+    return png_bytes(render_scene(scene, max(1, int(w * k)), max(1, int(h * k))))
+
+
+def register(shell=None) -> bool:
+    """Make IPython display scenes inline (PNG); returns whether a shell was found.
+
+    The formatter is registered by the type's name, so nothing is imported until a
+    scene is displayed.
+    """
+    if shell is None:
+        try:
+            from IPython import get_ipython
+        except ImportError:
+            return False
+        shell = get_ipython()
+    if shell is None:
+        return False
+    shell.display_formatter.formatters["image/png"].for_type_by_name("sintesis.scene.scene", "Scene", scene_png)
+    return True
+
+
+def load_ipython_extension(shell) -> None:
+    """``%load_ext sintesis.notebook``."""
+    register(shell)
 
 
 class Shown:
@@ -52,7 +89,8 @@ def _as_image(obj) -> np.ndarray:
         return read_image(obj)
     from .scene.scene import Scene
     if isinstance(obj, Scene):  # rendered at its own size
-        obj = obj.render()
+        from .render.renderer import render_scene
+        obj = render_scene(obj)
     a = np.asarray(obj)
     if a.ndim == 2:
         a = a[:, :, None]

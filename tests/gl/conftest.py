@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import moderngl
 import pytest
 
 from sintesis.gl.context import check_error, get_context
+from sintesis.gl.fullscreen import Fullscreen
 from sintesis.gl.shaders import ShaderLibrary
 from sintesis.gl.target import RenderTarget
 
@@ -21,13 +21,13 @@ def gl():
 
 
 def render_fullscreen(ctx, prog, size, textures, uniforms=None):
-    """Draw ``prog``'s full-screen triangle into a fresh target; return RGB, first row at the top.
+    """Draw the full-screen triangle with ``prog`` into a fresh target; return RGB, first row at the top.
 
     ``textures`` maps sampler uniform names to GPU textures, bound to units 0, 1, … in that
     order and released afterwards.
     """
     w, h = size
-    vao = ctx.vertex_array(prog.gl, [])
+    triangle = Fullscreen(ctx)
     try:
         with RenderTarget(ctx, w, h) as rt:
             rt.clear()
@@ -36,9 +36,9 @@ def render_fullscreen(ctx, prog, size, textures, uniforms=None):
                 prog[name] = unit
             for k, v in (uniforms or {}).items():
                 prog[k] = v
-            vao.render(moderngl.TRIANGLES, vertices=3)
+            triangle.draw(prog)
             return rt.read()[..., :3]
     finally:
-        vao.release()
+        triangle.release()
         for tex in textures.values():
             tex.release()

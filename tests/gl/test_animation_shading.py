@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from sintesis.animation import shading
+from sintesis.passes import animate as shading
 from sintesis.images import write_image
 from sintesis.render import Renderer
 from sintesis.scene import build_scene

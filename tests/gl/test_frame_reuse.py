@@ -90,7 +90,7 @@ def test_the_plan_is_reused_while_nothing_changes():
     sc = cubes_scene()
     with Renderer(*SIZE) as r:
         r.render(sc)
-        plans = r.resources["batch_plans"]
+        plans = r.batches.plans
         plan = next(iter(plans.values()))
         r.render(sc)
         assert next(iter(plans.values())) is plan

@@ -11,6 +11,7 @@ import pytest
 
 from sintesis.animation.particles import ParticleSystem
 from sintesis.render import Renderer
+from sintesis.passes.particles import PARTICLES
 from sintesis.scene import build_scene
 
 N, L = 64, 1.0
@@ -106,7 +107,7 @@ def test_particles_are_uploaded_once_and_frames_only_set_uniforms(monkeypatch):
     scene = grid_scene()
     with Renderer(64, 64) as r:
         r.render(scene, time=0.5)
-        gpu = next(iter(r.resources["particles"].values()))
+        gpu = next(iter(r.technique_state(PARTICLES).systems.values()))
         buffers = dict(gpu.buffers)
         writes = []
         for b in buffers.values():

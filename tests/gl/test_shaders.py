@@ -112,8 +112,28 @@ def test_every_shipped_program_compiles(ctx):
             lib.get(n)
 
 
-def test_scene_repr_png():
+def test_scene_png_formatter_shows_the_rendered_scene():
+    import io
+
+    import pytest
+    from PIL import Image
+
+    from sintesis.notebook import register, scene_png
+    from sintesis.render import render_scene
     from sintesis.scene import load_scene
     from ..conftest import EXAMPLES
-    png = load_scene(EXAMPLES / "scenes" / "red_cube.toml")._repr_png_()
+    scene = load_scene(EXAMPLES / "scenes" / "red_cube.toml")
+    png = scene_png(scene)
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    shown = np.asarray(Image.open(io.BytesIO(png)))
+    w, h = scene.size
+    k = min(1.0, 640 / max(w, h))
+    assert np.array_equal(shown, render_scene(scene, int(w * k), int(h * k)))
+    formatters = pytest.importorskip("IPython.core.formatters")
+
+    class Shell:  # what register() needs of an IPython shell
+        display_formatter = formatters.DisplayFormatter()
+
+    assert register(Shell())
+    data, _ = Shell.display_formatter.format(scene)
+    assert data["image/png"] == png

@@ -5,7 +5,7 @@ import pytest
 from pydantic import ValidationError
 
 from sintesis.animation.particles import ParticleSystem, plane_basis
-from sintesis.animation.sections import MAX_PARTICLES, ParticleSection
+from sintesis.scene.sections.animation import MAX_PARTICLES, ParticleSection
 from sintesis.errors import ParameterError
 
 

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from sintesis.errors import MeshError, SceneError
 from sintesis.geometry import Mesh, make_primitive
 from sintesis.geometry.tangents import compute_tangents
-from sintesis.passes.planes import fit_plane, light_vector, mirror_matrix, object_plane, world_plane
+from sintesis.geometry.planes import fit_plane, light_vector, mirror_matrix, object_plane, world_plane
 from sintesis.scene import Light
 from sintesis import transforms as T
 

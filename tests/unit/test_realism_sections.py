@@ -5,7 +5,7 @@ import pytest
 
 from sintesis.errors import SceneError
 from sintesis.images import write_image
-from sintesis.passes import sections as S
+from sintesis.scene.sections import realism as S
 from sintesis.scene import build_scene, load_scene
 from sintesis.textures import CubeMap, Texture2D, labelled_cubemap
 
@@ -62,7 +62,7 @@ def test_every_key_becomes_plain_data_with_its_files_read(folder):
     (folder / "scene.toml").write_text(SCENE)
     sc = load_scene(folder / "scene.toml")
     ex = sc.extras
-    assert ex["transparency"] == "weighted"
+    assert sc.transparency == "weighted" and "transparency" not in ex
     assert isinstance(ex["skybox"], S.Skybox) and isinstance(ex["skybox"].cube, CubeMap)
     assert ex["shadows"] == S.Shadows(method="planar", receiver="floor", alpha=0.3)
     assert ex["mirrors"] == [S.Mirror("wall", alpha=0.1)]

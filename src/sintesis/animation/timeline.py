@@ -8,14 +8,15 @@ built once per section and kept.
 
 from __future__ import annotations
 
-from typing import Mapping
+from typing import TYPE_CHECKING, Mapping
 
-from .sections import AnimationSection
+if TYPE_CHECKING:
+    from ..scene.sections.animation import AnimationSection
 
-_BUILT: dict[int, tuple[AnimationSection, list, dict]] = {}
+_BUILT: dict[int, tuple["AnimationSection", list, dict]] = {}
 
 
-def _built(section: AnimationSection):
+def _built(section: "AnimationSection"):
     hit = _BUILT.get(id(section))
     if hit is None or hit[0] is not section:
         if len(_BUILT) > 256:
@@ -25,7 +26,7 @@ def _built(section: AnimationSection):
     return hit[1], hit[2]
 
 
-def env_values(section: AnimationSection, env: Mapping[str, float]) -> dict[str, float]:
+def env_values(section: "AnimationSection", env: Mapping[str, float]) -> dict[str, float]:
     """The names the section gives at ``env["time"]``: each track's value, each path's position and heading."""
     t = float(env.get("time", 0.0))
     tracks, paths = _built(section)
@@ -37,7 +38,7 @@ def env_values(section: AnimationSection, env: Mapping[str, float]) -> dict[str,
     return out
 
 
-def camera_at(section: AnimationSection, env: Mapping[str, float], camera):
+def camera_at(section: "AnimationSection", env: Mapping[str, float], camera):
     """``camera`` moved onto the section's camera path at ``env["time"]`` (unchanged without one)."""
     c = section.camera
     if c is None:

@@ -1,7 +1,7 @@
 """The window (C1.1, C1.2): GLFW for the window and input, imgui for menus and overlays.
 
-The window's OpenGL 3.3 core context is wrapped by moderngl and made the
-context sintesis renders with (:func:`sintesis.gl.context.use_context`), so
+The window's OpenGL 3.3 core context is wrapped and made the context
+sintesis renders with (:func:`sintesis.gl.window_context.create_window_context`), so
 the viewer draws with the same :class:`~sintesis.render.Renderer` as
 headless rendering, into the renderer's own framebuffer, which is then
 copied to the window's default framebuffer (the book's double-buffered
@@ -19,16 +19,11 @@ import sys
 import time as _time
 from typing import Any
 
-import numpy as np
-
 from ..errors import ContextError
 from . import events as ev
 from .app import App
 from .menus import Menu
 
-_GL_READ_FRAMEBUFFER, _GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
-_GL_COLOR_BUFFER_BIT, _GL_NEAREST = 0x4000, 0x2600
-_GL_PACK_ALIGNMENT, _GL_RGB, _GL_UNSIGNED_BYTE = 0x0D05, 0x1907, 0x1401
 HELP_HINT = "use `sintesis render` to render images without a display"
 
 
@@ -90,10 +85,8 @@ class Window:
                                + HELP_HINT)
         glfw.make_context_current(self.win)
         glfw.swap_interval(1 if vsync else 0)
-        import moderngl
-        from ..gl.context import use_context
-        self.ctx = moderngl.create_context(require=330)
-        use_context(self.ctx, "glfw")
+        from ..gl.window_context import create_window_context
+        self.ctx = create_window_context("glfw")
         app.ctx = self.ctx  # display callbacks of a plain App draw with it
         self._title = None
         self._settle = 2  # imgui needs a frame or two after input to lay itself out
@@ -209,15 +202,9 @@ class Window:
 
     # --- drawing -------------------------------------------------------------
     def _blit_to_screen(self) -> None:
-        from ..gl import _glcalls as glc
-        gl = glc.lib()
-        src = self.renderer.target.resolve_fbo
-        sw, sh = self.renderer.size
-        fw, fh = self.glfw.get_framebuffer_size(self.win)
-        gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, src.glo)
-        gl.glBindFramebuffer(_GL_DRAW_FRAMEBUFFER, 0)
-        gl.glBlitFramebuffer(0, 0, sw, sh, 0, 0, fw, fh, _GL_COLOR_BUFFER_BIT, _GL_NEAREST)
-        gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, 0)
+        from ..gl.window_context import blit_to_window
+        blit_to_window(self.renderer.target.resolve_fbo, self.renderer.size,
+                       self.glfw.get_framebuffer_size(self.win))
 
     def _bind_screen(self) -> tuple[int, int]:
         fw, fh = self.glfw.get_framebuffer_size(self.win)
@@ -269,17 +256,9 @@ class Window:
         from ..images import write_image
         app = self.app
         app.screenshot_requested = False
-        import ctypes
-        from ..gl import _glcalls as glc
+        from ..gl.window_context import read_window
         fw, fh = self._bind_screen()
-        # Read the default framebuffer's back buffer directly: moderngl's read selects
-        # GL_COLOR_ATTACHMENT0, which the default framebuffer does not have.
-        buf = np.empty((fh, fw, 3), np.uint8)
-        gl = glc.lib()
-        gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, 0)
-        gl.glPixelStorei(_GL_PACK_ALIGNMENT, 1)
-        gl.glReadPixels(0, 0, fw, fh, _GL_RGB, _GL_UNSIGNED_BYTE, buf.ctypes.data_as(ctypes.c_void_p))
-        write_image(app.screenshot_path, np.ascontiguousarray(buf[::-1]))
+        write_image(app.screenshot_path, read_window((fw, fh)))
         app.out(f"saved: {app.screenshot_path}")
 
     def _draw_gui(self) -> None:

@@ -49,7 +49,7 @@ def _nodes(*parts, half=None):
     for k, part in enumerate(parts):
         mesh, color = part[0], part[1]
         shading = part[2] if len(part) > 2 else "unlit"
-        if half is not None and mesh.mode not in ("triangles", "triangle_strip", "triangle_fan"):
+        if half is not None and not mesh.is_surface:
             mesh = _ribbon(mesh, half * (1.6 if mesh.mode == "points" else 1.0))
         mat = Material(color=color, shading=shading, double_sided=True,
                        ks=(0.35, 0.35, 0.35) if shading != "unlit" else (0, 0, 0), shininess=40.0,

@@ -14,6 +14,7 @@ import numpy as np
 from ..errors import MeshError
 
 MODES = ("points", "lines", "line_strip", "line_loop", "triangles", "triangle_strip", "triangle_fan")
+TRIANGLE_MODES = ("triangles", "triangle_strip", "triangle_fan")  # modes that draw surfaces (lit, culled)
 RESTART = 0xFFFFFFFF  # primitive-restart index for strips (C2.5)
 
 
@@ -65,6 +66,11 @@ class Mesh:
     @property
     def vertex_count(self) -> int:
         return len(self.positions)
+
+    @property
+    def is_surface(self) -> bool:
+        """Whether the mesh draws triangles (a surface that is lit and culled), not points or lines."""
+        return self.mode in TRIANGLE_MODES
 
     def has(self, name: str) -> bool:
         return name in self.attributes
@@ -132,9 +138,18 @@ class Mesh:
         return Mesh(attrs, self.indices, self.mode, self.name, self.restart)
 
     def with_tangents(self) -> "Mesh":
-        """A copy with per-vertex tangents (N, 4) from the texture coordinates (bump mapping, section 8.4)."""
-        from .tangents import with_tangents
-        return with_tangents(self)
+        """A copy with per-vertex tangents (N, 4) from the texture coordinates (bump mapping, section 8.4).
+
+        Needs triangles and texture coordinates; normals are made smooth first when missing.
+        """
+        from .tangents import compute_tangents
+        if not self.is_surface:
+            raise MeshError(f"mesh {self.name!r}: tangents need triangles, the mesh is {self.mode}")
+        if not self.has("texcoord"):
+            raise MeshError(f"mesh {self.name!r}: tangents need texture coordinates (a 'texcoord' attribute)")
+        m = self if self.has("normal") else self.with_smooth_normals()
+        tangents = compute_tangents(m.positions, m.attributes["normal"], m.attributes["texcoord"], m.triangles())
+        return Mesh(dict(m.attributes, tangent=tangents), m.indices, m.mode, m.name, m.restart)
 
     def with_flat_normals(self) -> "Mesh":
         """Unshared vertices, each carrying its face's normal (flat shading)."""
@@ -186,8 +201,7 @@ class Mesh:
             n = attrs["normal"] @ normal_matrix(matrix).T
             attrs["normal"] = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
         idx, mode = self.indices, self.mode
-        if np.linalg.det(np.asarray(matrix, dtype=np.float64)[:3, :3]) < 0 and mode in (
-                "triangles", "triangle_strip", "triangle_fan"):
+        if np.linalg.det(np.asarray(matrix, dtype=np.float64)[:3, :3]) < 0 and mode in TRIANGLE_MODES:
             # A mirroring matrix turns CCW faces CW: re-wind so front faces stay front (C3.5).
             idx, mode = self.triangles()[:, [0, 2, 1]].reshape(-1), "triangles"
         return Mesh(attrs, idx, mode, self.name, self.restart and mode == self.mode)

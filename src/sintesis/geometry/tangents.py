@@ -60,15 +60,3 @@ def compute_tangents(positions: np.ndarray, normals: np.ndarray, texcoords: np.n
     tan /= np.maximum(length, 1e-30)[:, None]
     w = np.where(np.einsum("ij,ij->i", np.cross(n, tan), bit) < 0.0, -1.0, 1.0)
     return np.concatenate([tan, w[:, None]], axis=1).astype(np.float32)
-
-
-def with_tangents(mesh):
-    """A copy of a triangle mesh with a ``tangent`` attribute (N, 4); needs normals and texcoords."""
-    from .mesh import Mesh
-    if mesh.mode not in ("triangles", "triangle_strip", "triangle_fan"):
-        raise MeshError(f"mesh {mesh.name!r}: tangents need triangles, the mesh is {mesh.mode}")
-    if not mesh.has("texcoord"):
-        raise MeshError(f"mesh {mesh.name!r}: tangents need texture coordinates (a 'texcoord' attribute)")
-    m = mesh if mesh.has("normal") else mesh.with_smooth_normals()
-    tangents = compute_tangents(m.positions, m.attributes["normal"], m.attributes["texcoord"], m.triangles())
-    return Mesh(dict(m.attributes, tangent=tangents), m.indices, m.mode, m.name, m.restart)

@@ -3,6 +3,12 @@
 Headless context creation is the most reported failure of every peer, so
 :func:`get_context` tries each way in turn and, when all fail, says what was
 tried, why each failed and what to install.
+
+The moderngl types code outside this package names in its type hints and
+``isinstance`` checks are re-exported here (:data:`Context`, :data:`Texture`,
+:data:`GLError`, …), so that code need not import moderngl. So are the
+switches of context state moderngl has no API for (clip distances, dithering,
+sRGB writes, multisampling), set by direct GL calls.
 """
 
 from __future__ import annotations
@@ -12,7 +18,18 @@ import threading
 
 import moderngl
 
-from ..errors import ContextError
+from ..errors import ContextError, ParameterError
+
+# The moderngl classes under the names the rest of sintesis uses.
+Context = moderngl.Context
+Buffer = moderngl.Buffer
+Texture = moderngl.Texture
+Texture3D = moderngl.Texture3D
+TextureCube = moderngl.TextureCube
+Framebuffer = moderngl.Framebuffer
+Renderbuffer = moderngl.Renderbuffer
+VertexArray = moderngl.VertexArray
+GLError = moderngl.Error
 
 REQUIRE = 330
 _lock = threading.Lock()
@@ -124,3 +141,45 @@ def count_objects(max_name: int = 4096) -> dict[str, int]:
         fn = getattr(gl, f"glIs{kind}")
         counts[kind] = sum(1 for n in range(1, max_name + 1) if fn(n))
     return counts
+
+
+# --------------------------------------------------------------------------- switches moderngl has no API for
+
+CLIP_DISTANCE0 = 0x3000
+DITHER = 0x0BD0
+FRAMEBUFFER_SRGB = 0x8DB9
+MULTISAMPLE = 0x809D
+
+
+def _switch(cap: int, enabled: bool) -> None:
+    from . import _glcalls
+    gl = _glcalls.lib()
+    (gl.glEnable if enabled else gl.glDisable)(cap)
+
+
+def is_enabled(cap: int) -> bool:
+    """``glIsEnabled(cap)`` on the current context."""
+    from . import _glcalls
+    return bool(_glcalls.lib().glIsEnabled(cap))
+
+
+def set_clip_distance(index: int, enabled: bool) -> None:
+    """Turn user clip plane ``index`` (``gl_ClipDistance[index]``, GL_CLIP_DISTANCEi) on or off."""
+    if not 0 <= index < 8:  # GL 3.3 guarantees GL_MAX_CLIP_DISTANCES ≥ 8
+        raise ParameterError(f"clip distance index must be in 0..7, got {index}")
+    _switch(CLIP_DISTANCE0 + index, enabled)
+
+
+def set_dither(enabled: bool) -> None:
+    """Turn dithering on or off (off where colours carry data, e.g. picking IDs)."""
+    _switch(DITHER, enabled)
+
+
+def set_framebuffer_srgb(enabled: bool) -> None:
+    """Turn the linear → sRGB conversion of writes to sRGB framebuffers on or off."""
+    _switch(FRAMEBUFFER_SRGB, enabled)
+
+
+def set_multisample(enabled: bool) -> None:
+    """Turn multisampled rasterisation on or off (on by default in a core profile)."""
+    _switch(MULTISAMPLE, enabled)

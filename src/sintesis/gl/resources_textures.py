@@ -13,8 +13,7 @@
   above ``GL_MAX_3D_TEXTURE_SIZE`` before anything is allocated.
 
 moderngl has no mirrored-repeat switch, so wrap modes are set by
-``glTexParameteri`` on the texture bound to moderngl's own scratch unit
-(``ctx.default_texture_unit``), as moderngl itself does for its properties.
+``glTexParameteri`` (:func:`sintesis.gl.sampling.set_wraps`).
 """
 
 from __future__ import annotations
@@ -26,40 +25,19 @@ import numpy as np
 
 from . import _glcalls as glc
 from .context import check_error
+from .sampling import TEXTURE_WRAP_R, TEXTURE_WRAP_S, TEXTURE_WRAP_T, set_filter as _set_filter, set_wraps
 from ..errors import ParameterError
 from ..textures.cubemap import CubeMap
 from ..textures.texture import Texture2D, Texture3D
 
-TEXTURE0 = 0x84C0
 TEXTURE_2D = 0x0DE1
 TEXTURE_3D = 0x806F
 TEXTURE_CUBE_MAP = 0x8513
 TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
-TEXTURE_WRAP_S, TEXTURE_WRAP_T, TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
-WRAP_ENUMS = {"repeat": 0x2901, "clamp": 0x812F, "mirror": 0x8370}
-FILTER_PAIRS = {  # (min, mag)
-    "nearest": (moderngl.NEAREST, moderngl.NEAREST),
-    "linear": (moderngl.LINEAR, moderngl.LINEAR),
-    "mipmap": (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
-}
 
 
 def _dtype(a: np.ndarray) -> str:
     return "f1" if a.dtype == np.uint8 else "f4"
-
-
-def _set_wraps(ctx: moderngl.Context, target: int, glo: int, wraps: dict[int, str]) -> None:
-    gl = glc.lib()
-    gl.glActiveTexture(TEXTURE0 + ctx.default_texture_unit)
-    gl.glBindTexture(target, glo)
-    for pname, mode in wraps.items():
-        gl.glTexParameteri(target, pname, WRAP_ENUMS[mode])
-
-
-def _set_filter(tex, filter: str) -> None:
-    if filter == "mipmap":
-        tex.build_mipmaps()
-    tex.filter = FILTER_PAIRS[filter]
 
 
 def _check_2d_size(ctx: moderngl.Context, w: int, h: int, what: str) -> None:
@@ -82,7 +60,7 @@ def upload_texture(ctx: moderngl.Context, tex: Texture2D) -> moderngl.Texture:
     t.repeat_x = tex.wrap_s == "repeat"
     t.repeat_y = tex.wrap_t == "repeat"
     if "mirror" in (tex.wrap_s, tex.wrap_t):
-        _set_wraps(ctx, TEXTURE_2D, t.glo, {TEXTURE_WRAP_S: tex.wrap_s, TEXTURE_WRAP_T: tex.wrap_t})
+        set_wraps(ctx, TEXTURE_2D, t.glo, {TEXTURE_WRAP_S: tex.wrap_s, TEXTURE_WRAP_T: tex.wrap_t})
     _set_filter(t, tex.filter)
     if tex.anisotropy > 1.0:
         t.anisotropy = tex.anisotropy   # moderngl clamps to GL_MAX_TEXTURE_MAX_ANISOTROPY
@@ -119,7 +97,7 @@ def upload_texture3d(ctx: moderngl.Context, tex: Texture3D | np.ndarray, **sampl
     t.repeat_y = tex.wrap_t == "repeat"
     t.repeat_z = tex.wrap_r == "repeat"
     if "mirror" in (tex.wrap_s, tex.wrap_t, tex.wrap_r):
-        _set_wraps(ctx, TEXTURE_3D, t.glo, {TEXTURE_WRAP_S: tex.wrap_s, TEXTURE_WRAP_T: tex.wrap_t,
+        set_wraps(ctx, TEXTURE_3D, t.glo, {TEXTURE_WRAP_S: tex.wrap_s, TEXTURE_WRAP_T: tex.wrap_t,
                                             TEXTURE_WRAP_R: tex.wrap_r})
     _set_filter(t, tex.filter)
     check_error(ctx, f"uploading {tex.name or 'a 3D texture'}")
@@ -137,7 +115,7 @@ def upload_cubemap(ctx: moderngl.Context, cube: CubeMap) -> moderngl.TextureCube
         raise ParameterError(f"{cube.name or 'cube map'}: faces of {n}×{n} exceed GL_MAX_CUBE_MAP_TEXTURE_SIZE {limit}")
     data = cube.faces
     t = ctx.texture_cube((n, n), cube.channels, data.tobytes(), dtype=_dtype(data), alignment=1)
-    _set_wraps(ctx, TEXTURE_CUBE_MAP, t.glo,
+    set_wraps(ctx, TEXTURE_CUBE_MAP, t.glo,
                {TEXTURE_WRAP_S: "clamp", TEXTURE_WRAP_T: "clamp", TEXTURE_WRAP_R: "clamp"})
     _set_filter(t, cube.filter)
     glc.lib().glEnable(TEXTURE_CUBE_MAP_SEAMLESS)

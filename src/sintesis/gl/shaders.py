@@ -2,8 +2,12 @@
 
 A program is named by its path under ``sintesis/shaders`` without the stage
 suffix: ``"materials/unlit"`` is ``materials/unlit.vert.glsl`` +
-``materials/unlit.frag.glsl`` (and ``.geom.glsl`` when present). Shared
-functions live in ``common/`` and are pulled in with ``#include "common/x.glsl"``.
+``materials/unlit.frag.glsl`` (and ``.geom.glsl`` when present). A program
+with no ``.vert.glsl`` of its own gets the shared vertex stage,
+``common/fullscreen.vert.glsl`` (:data:`SHARED_VERTEX`: the full-screen
+triangle of :mod:`sintesis.gl.fullscreen`), so per-pixel effects are one
+fragment shader file each. Shared functions live in ``common/`` and are
+pulled in with ``#include "common/x.glsl"``.
 
 The preprocessor numbers every file it reads and emits ``#line L F`` so the
 driver's messages (``0:12(3): error …`` on Mesa, ``0(12) : error …`` on NVIDIA)
@@ -29,6 +33,7 @@ STAGES = {"vertex_shader": "vert", "fragment_shader": "frag", "geometry_shader":
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 _VERSION = re.compile(r"^\s*#\s*version\b")
 MAX_INCLUDE_DEPTH = 16
+SHARED_VERTEX = "common/fullscreen"  # the vertex stage of programs without NAME.vert.glsl
 
 
 @dataclass
@@ -121,17 +126,35 @@ def map_log(log: str, src: Source) -> str:
     return " | ".join(l for l in lines if l)
 
 
-def stage_paths(name: str, search: Iterable[Path] = (SHADER_DIR,)) -> dict[str, Path]:
-    """The ``NAME.vert.glsl``, ``NAME.frag.glsl`` (and optional stages) files of a program, by stage."""
+def stage_paths(name: str, search: Iterable[Path] = (SHADER_DIR,),
+                vertex: str | None = SHARED_VERTEX) -> dict[str, Path]:
+    """The ``NAME.vert.glsl``, ``NAME.frag.glsl`` (and optional stages) files of a program, by stage.
+
+    Without a ``NAME.vert.glsl``, the vertex stage is ``VERTEX.vert.glsl`` for
+    ``vertex`` (the shared full-screen one by default); ``vertex=None``
+    requires the program's own.
+    """
+    search = [Path(d) for d in search]
+
+    def find(stem: str, suffix: str) -> Path | None:
+        for d in search:
+            p = d / f"{stem}.{suffix}.glsl"
+            if p.is_file():
+                return p
+        return None
+
     stages = {}
     for key, suffix in STAGES.items():
-        for d in search:
-            p = Path(d) / f"{name}.{suffix}.glsl"
-            if p.is_file():
-                stages[key] = p
-                break
+        p = find(name, suffix)
+        if p is not None:
+            stages[key] = p
+    if "vertex_shader" not in stages and vertex is not None:
+        shared = find(vertex, "vert")
+        if shared is not None:
+            stages = {"vertex_shader": shared, **stages}
     if "vertex_shader" not in stages or "fragment_shader" not in stages:
-        raise ShaderError(f"shader program {name!r}: need {name}.vert.glsl and {name}.frag.glsl "
+        alt = f" (or {vertex}.vert.glsl)" if vertex is not None else ""
+        raise ShaderError(f"shader program {name!r}: need {name}.vert.glsl{alt} and {name}.frag.glsl "
                           f"under {', '.join(str(s) for s in search)}")
     return stages
 
@@ -211,16 +234,18 @@ class ShaderLibrary:
         self._cache: dict[tuple, Program] = {}
 
     def get(self, name: str, defines: Mapping[str, object] | None = None,
-            varyings: tuple[str, ...] = ()) -> Program:
-        key = (name, tuple(sorted((defines or {}).items())), varyings)
+            varyings: tuple[str, ...] = (), vertex: str | None = SHARED_VERTEX) -> Program:
+        """Program ``name``, compiled once per set of defines; ``vertex`` as in :func:`stage_paths`."""
+        key = (name, tuple(sorted((defines or {}).items())), varyings, vertex)
         prog = self._cache.get(key)
         if prog is None:
-            prog = self._cache[key] = self.build(name, defines, varyings)
+            prog = self._cache[key] = self.build(name, defines, varyings, vertex)
         return prog
 
     def build(self, name: str, defines: Mapping[str, object] | None = None,
-              varyings: tuple[str, ...] = ()) -> Program:
-        sources = {k: preprocess(p, defines, self.search) for k, p in stage_paths(name, self.search).items()}
+              varyings: tuple[str, ...] = (), vertex: str | None = SHARED_VERTEX) -> Program:
+        sources = {k: preprocess(p, defines, self.search)
+                   for k, p in stage_paths(name, self.search, vertex).items()}
         return compile_sources(self.ctx, sources, name, varyings)
 
     def release(self) -> None:

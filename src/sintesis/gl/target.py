@@ -6,11 +6,17 @@ and then resolves and reads back (or blits). The depth-stencil attachment is a
 own depth attachments carry no stencil; the framebuffer object is assembled
 with direct calls too and wrapped by moderngl (``detect_framebuffer``) so all
 drawing still goes through moderngl.
+
+:class:`MultiTarget` is a framebuffer of several nearest-filtered colour
+textures (integer ones too) and a depth texture, for passes that write data
+rather than colour (picking). :func:`blit_depth` copies depth between
+framebuffers.
 """
 
 from __future__ import annotations
 
 import ctypes
+from typing import Mapping, Sequence
 
 import moderngl
 import numpy as np
@@ -23,6 +29,11 @@ from ..limits import limit
 
 _DEFAULT_FBO: dict[int, moderngl.Framebuffer] = {}
 RENDERBUFFER_SAMPLES = 0x8CAB
+READ_FRAMEBUFFER, DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
+DEPTH_BUFFER_BIT, COLOR_BUFFER_BIT, NEAREST = 0x00000100, 0x00004000, 0x2600
+SAMPLE_BUFFERS, SAMPLES = 0x80A8, 0x80A9
+COLOR = 0x1800  # glClearBuffer's buffer for a colour attachment
+NP_DTYPES = {"f1": np.uint8, "f2": np.float16, "f4": np.float32, "i4": np.int32, "u4": np.uint32}
 
 
 def _renderbuffer_samples(glo: int) -> int:
@@ -52,6 +63,43 @@ def unbind_before_delete(ctx: moderngl.Context, glos) -> None:
     current = getattr(ctx, "fbo", None)
     if current is not None and current.glo in glos:
         default_framebuffer(ctx).use()
+
+
+def blit_depth(src: moderngl.Framebuffer, dst: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
+    """Copy ``src``'s depth into ``dst`` within ``viewport`` (resolving a multisampled source).
+
+    Both must have the same depth format; framebuffer 0 is bound afterwards.
+    """
+    gl = glc.lib()
+    x, y, w, h = viewport
+    gl.glBindFramebuffer(READ_FRAMEBUFFER, src.glo)
+    gl.glBindFramebuffer(DRAW_FRAMEBUFFER, dst.glo)
+    gl.glBlitFramebuffer(x, y, x + w, y + h, x, y, x + w, y + h, DEPTH_BUFFER_BIT, NEAREST)
+    gl.glBindFramebuffer(glc.FRAMEBUFFER, 0)
+
+
+def clear_int_attachment(index: int, values: Sequence[int]) -> None:
+    """Clear colour attachment ``index`` of the bound framebuffer to four integers.
+
+    An integer attachment must be cleared with integers: glClear's float colour is undefined there.
+    """
+    v = tuple(int(x) for x in values) + (0,) * (4 - len(values))
+    glc.lib().glClearBufferiv(COLOR, index, (ctypes.c_int * 4)(*v[:4]))
+
+
+def bound_samples() -> tuple[int, int]:
+    """(GL_SAMPLE_BUFFERS, GL_SAMPLES) of the bound draw framebuffer, as the driver reports them."""
+    gl = glc.lib()
+    buffers, samples = ctypes.c_int(0), ctypes.c_int(0)
+    gl.glGetIntegerv(SAMPLE_BUFFERS, ctypes.byref(buffers))
+    gl.glGetIntegerv(SAMPLES, ctypes.byref(samples))
+    return buffers.value, samples.value
+
+
+def read_texture(texture: moderngl.Texture) -> np.ndarray:
+    """An 8-bit texture's texels as (height, width, components) uint8, in the texture's own row order."""
+    w, h = texture.size
+    return np.frombuffer(texture.read(alignment=1), dtype=np.uint8).reshape(h, w, texture.components).copy()
 
 
 class RenderTarget:
@@ -152,6 +200,27 @@ class RenderTarget:
         self.resolve()
         return self.resolve_texture
 
+    def top_down_texture(self) -> moderngl.Texture:
+        """The resolved colour with its first row at the top, as a numpy image has it; owned by the target.
+
+        Image passes see an image the way :func:`sintesis.imaging.chain` sees an array
+        (a swirl turns the same way on a file and on a rendered frame). One flipping
+        blit, exact (nearest, 1:1).
+        """
+        self.resolve()
+        flipped = self.__dict__.get("_top_down")
+        if flipped is None:
+            tex = self.ctx.texture(self.size, 4, dtype=self.dtype)
+            flipped = self._top_down = (tex, self.ctx.framebuffer(color_attachments=[tex]))
+        gl = glc.lib()
+        w, h = self.size
+        gl.glBindFramebuffer(READ_FRAMEBUFFER, self.resolve_fbo.glo)
+        gl.glBindFramebuffer(DRAW_FRAMEBUFFER, flipped[1].glo)
+        gl.glBlitFramebuffer(0, 0, w, h, 0, h, w, 0, COLOR_BUFFER_BIT, NEAREST)
+        gl.glBindFramebuffer(glc.FRAMEBUFFER, 0)
+        self.fbo.use()  # moderngl's notion of the bound framebuffer holds again
+        return flipped[0]
+
     def read(self, copy: bool = True) -> np.ndarray:
         """Resolve and read back RGBA: (height, width, 4), first row = top of the image.
 
@@ -186,6 +255,10 @@ class RenderTarget:
         return staging[::-1].copy() if copy else staging[::-1]
 
     def release(self) -> None:
+        flipped = self.__dict__.pop("_top_down", None)
+        if flipped is not None:
+            flipped[1].release()
+            flipped[0].release()
         for obj in (getattr(self, "color", None), getattr(self, "resolve_texture", None),
                     getattr(self, "resolve_depth", None), getattr(self, "resolve_fbo", None)):
             if obj is not None and obj is not getattr(self, "fbo", None):
@@ -206,3 +279,82 @@ class RenderTarget:
 
     def __exit__(self, *exc) -> None:
         self.release()
+
+
+class AllAttachments:
+    """A framebuffer whose ``color_mask`` also takes one RGBA mask for every attachment.
+
+    moderngl accepts a single 4-tuple only for a one-attachment framebuffer;
+    code that sets one mask for all (:func:`~sintesis.gl.state.gl_state`)
+    can be given this wrapper instead. Everything else goes to the framebuffer.
+    """
+
+    def __init__(self, fbo: moderngl.Framebuffer):
+        object.__setattr__(self, "_fbo", fbo)
+
+    @property
+    def color_mask(self):
+        return self._fbo.color_mask
+
+    @color_mask.setter
+    def color_mask(self, mask) -> None:
+        mask = tuple(mask)
+        if len(mask) == 4 and all(isinstance(m, bool) for m in mask):
+            mask = [mask] * len(self._fbo.color_attachments)
+        self._fbo.color_mask = mask
+
+    def __getattr__(self, name):
+        return getattr(self._fbo, name)
+
+    def __setattr__(self, name, value):
+        if name == "color_mask":
+            object.__setattr__(self, name, value)
+        else:
+            setattr(self._fbo, name, value)
+
+
+class MultiTarget:
+    """Colour textures of the given (components, dtype) and a depth texture, all nearest-filtered.
+
+    For passes that write data, not colour: ``dtype`` ``"i4"``/``"u4"`` makes an
+    integer attachment (a fragment shader output ``ivec``/``uvec``). ``fbo`` is
+    what :func:`~sintesis.gl.state.gl_state` is given; reads come back in GL's
+    row order (first row = bottom).
+    """
+
+    def __init__(self, ctx: moderngl.Context, size: tuple[int, int], attachments: Sequence[tuple[int, str]]):
+        self.ctx, self.size = ctx, (int(size[0]), int(size[1]))
+        self.formats = [(int(c), str(d)) for c, d in attachments]
+        self.textures = [ctx.texture(self.size, c, dtype=d) for c, d in self.formats]
+        self.depth = ctx.depth_texture(self.size)
+        for t in (*self.textures, self.depth):
+            t.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self.framebuffer = ctx.framebuffer(self.textures, self.depth)
+        self.fbo = AllAttachments(self.framebuffer)
+
+    def clear(self, color: Sequence[float] = (0.0, 0.0, 0.0, 0.0), depth: float = 1.0,
+              integers: Mapping[int, Sequence[int]] | None = None) -> None:
+        """Bind and clear: float attachments to ``color``, depth to ``depth``, ``integers[i]`` into attachment i."""
+        self.framebuffer.use()
+        self.framebuffer.clear(*color, depth=depth)
+        for index, values in (integers or {}).items():
+            clear_int_attachment(index, values)
+
+    def read(self, attachment: int, viewport: tuple[int, int, int, int] | None = None) -> np.ndarray:
+        """Attachment ``attachment`` (within ``viewport``) as (h, w, components), first row = bottom."""
+        comps, dtype = self.formats[attachment]
+        w, h = (viewport[2], viewport[3]) if viewport is not None else self.size
+        raw = self.framebuffer.read(viewport=viewport, components=comps, attachment=attachment, dtype=dtype,
+                                    alignment=1)
+        return np.frombuffer(raw, NP_DTYPES[dtype]).reshape(h, w, comps)
+
+    def read_depth(self, viewport: tuple[int, int, int, int] | None = None) -> np.ndarray:
+        """Window-space depth (within ``viewport``) as (h, w) float32, first row = bottom."""
+        w, h = (viewport[2], viewport[3]) if viewport is not None else self.size
+        raw = self.framebuffer.read(viewport=viewport, components=1, attachment=-1, dtype="f4", alignment=1)
+        return np.frombuffer(raw, np.float32).reshape(h, w)
+
+    def release(self) -> None:
+        unbind_before_delete(self.ctx, (self.framebuffer.glo,))
+        for o in (self.framebuffer, *self.textures, self.depth):
+            o.release()

@@ -1,25 +1,15 @@
-"""Drawing one viewport-covering triangle with a pass's own program (skybox, OIT composite)."""
+"""Drawing the full-screen triangle with a pass's own program (skybox, OIT composite), in a frame."""
 
 from __future__ import annotations
 
-import moderngl
-
-from ..gl.state import gl_state
-
-
-class _Vaos(dict):
-    def release(self) -> None:
-        for v in self.values():
-            v.release()
-        self.clear()
+from ..gl.fullscreen import Fullscreen
 
 
 def draw_fullscreen(renderer, prog, frame, **state) -> None:
-    """Draw ``passes/fullscreen.glsl``'s triangle with ``prog`` into the frame's target and viewport."""
-    vaos = renderer.resources.setdefault("passes.fullscreen", _Vaos())
-    vao = vaos.get(id(prog.gl))
-    if vao is None:
-        vao = vaos[id(prog.gl)] = renderer.ctx.vertex_array(prog.gl, [])
-    with gl_state(renderer.ctx, framebuffer=frame.target.fbo, **state):
+    """Draw :mod:`sintesis.gl.fullscreen`'s triangle with ``prog`` into the frame's target and viewport."""
+    triangle = renderer.resources.get(Fullscreen)
+    if triangle is None:
+        triangle = renderer.resources[Fullscreen] = Fullscreen(renderer.ctx)
+    with renderer.state(framebuffer=frame.target.fbo, **state):
         renderer.ctx.viewport = frame.viewport
-        vao.render(moderngl.TRIANGLES, vertices=3)
+        triangle.draw(prog)

@@ -19,30 +19,35 @@ has per-fragment normals, so bumped objects are drawn with it.
 from __future__ import annotations
 
 from ..errors import ParameterError
-from . import sections
+from ..render.technique import MATERIAL, Technique
+from ..scene.sections import realism
 from ._units import BUMP_UNIT
 
-SHADINGS = ("phong",)
 KINDS = {"noise": 0, "normal_map": 1, "bumps": 2}
 
 
-def defines(item) -> dict:
-    spec = sections.bump(item.material.features["bump"])
-    return {"BUMP": True, "BUMP_KIND": KINDS[spec.kind]}
+class Bump(Technique):
+    name = "bump"
+    stage = MATERIAL
+    section = realism.BUMP
+    shadings = ("phong",)
+
+    def defines(self, item, spec: realism.Bump) -> dict:
+        return {"BUMP": True, "BUMP_KIND": KINDS[spec.kind]}
+
+    def bind(self, renderer, prog, item, frame, spec: realism.Bump) -> None:
+        if "bump_repeat" not in prog:
+            return  # a pass's own program (shadows, picking, …) has no such block
+        if not item.mesh.has("tangent"):
+            raise ParameterError(f"{item.name}: bump mapping needs tangents: give the mesh them with "
+                                 "mesh.with_tangents() (scene files do it for you)")
+        if spec.texture is not None:
+            renderer.textures.get(spec.texture).use(location=BUMP_UNIT)
+            prog.set_if_present("bump_map", BUMP_UNIT)
+        prog["bump_repeat"] = tuple(float(x) for x in spec.repeat)
+        prog.set_if_present("bump_strength", float(spec.strength))
+        prog.set_if_present("bump_scale", float(spec.scale))
+        prog.set_if_present("bump_radius", float(spec.radius))
 
 
-def bind(renderer, prog, item, frame) -> None:
-    if "bump_repeat" not in prog:
-        return  # a pass's own program (shadows, picking, …) has no such block
-    from ..render.textures import texture_cache
-    if not item.mesh.has("tangent"):
-        raise ParameterError(f"{item.name}: bump mapping needs tangents: give the mesh them with "
-                             "mesh.with_tangents() (scene files do it for you)")
-    spec = sections.bump(item.material.features["bump"])
-    if spec.texture is not None:
-        texture_cache(renderer).get(spec.texture).use(location=BUMP_UNIT)
-        prog.set_if_present("bump_map", BUMP_UNIT)
-    prog["bump_repeat"] = tuple(float(x) for x in spec.repeat)
-    prog.set_if_present("bump_strength", float(spec.strength))
-    prog.set_if_present("bump_scale", float(spec.scale))
-    prog.set_if_present("bump_radius", float(spec.radius))
+BUMP = Bump()

@@ -11,22 +11,27 @@ tileable noise height field (``scale`` cells, ``seed``).
 
 from __future__ import annotations
 
-from . import sections
+from ..render.technique import MATERIAL, Technique
+from ..scene.sections import realism
 from ._units import DISPLACEMENT_UNIT
 
-SHADINGS = ("phong",)
+
+class Displacement(Technique):
+    name = "displacement"
+    stage = MATERIAL
+    section = realism.DISPLACEMENT
+    shadings = ("phong",)
+
+    def defines(self, item, spec: realism.Displacement) -> dict:
+        return {"DISPLACEMENT": True}
+
+    def bind(self, renderer, prog, item, frame, spec: realism.Displacement) -> None:
+        if "displacement_map" not in prog:
+            return  # a pass's own program (shadows, picking, …) has no such block
+        renderer.textures.get(spec.texture).use(location=DISPLACEMENT_UNIT)
+        prog["displacement_map"] = DISPLACEMENT_UNIT
+        prog["displacement_amount"] = float(spec.amount)
+        prog["displacement_repeat"] = tuple(float(x) for x in spec.repeat)
 
 
-def defines(item) -> dict:
-    return {"DISPLACEMENT": True}
-
-
-def bind(renderer, prog, item, frame) -> None:
-    if "displacement_map" not in prog:
-        return  # a pass's own program (shadows, picking, …) has no such block
-    from ..render.textures import texture_cache
-    spec = sections.displacement(item.material.features["displacement"])
-    texture_cache(renderer).get(spec.texture).use(location=DISPLACEMENT_UNIT)
-    prog["displacement_map"] = DISPLACEMENT_UNIT
-    prog["displacement_amount"] = float(spec.amount)
-    prog["displacement_repeat"] = tuple(float(x) for x in spec.repeat)
+DISPLACEMENT = Displacement()

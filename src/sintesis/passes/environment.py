@@ -21,26 +21,20 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ParameterError
-from . import sections
+from ..render.technique import MATERIAL, Technique
+from ..scene.sections import realism as sections
 from ._units import ENVIRONMENT_UNIT
-
-SHADINGS = ("phong",)
-
-
-def defines(item) -> dict:
-    return {"ENVIRONMENT": True}
 
 
 def cube_for(renderer, frame, spec: sections.Environment):
     """The GPU cube map an environment uses: its own, or the scene's skybox's."""
-    from ..render.textures import texture_cache
     cube = spec.cube
     if cube is None:
         sky = frame.scene.extras.get("skybox")
         if sky is None:
             raise ParameterError("environment = true needs a [skybox] map (or give environment its own map)")
         cube = sections.skybox(sky).cube
-    return texture_cache(renderer).get(cube)
+    return renderer.textures.get(cube)
 
 
 def rotation(view: np.ndarray, space: str, reflection: np.ndarray | None = None) -> np.ndarray:
@@ -57,11 +51,22 @@ def rotation(view: np.ndarray, space: str, reflection: np.ndarray | None = None)
     return r.astype(np.float32)
 
 
-def bind(renderer, prog, item, frame) -> None:
-    if "environment_map" not in prog:
-        return  # a pass's own program (shadows, picking, …) has no such block
-    spec = sections.environment(item.material.features["environment"])
-    cube_for(renderer, frame, spec).use(location=ENVIRONMENT_UNIT)
-    prog["environment_map"] = ENVIRONMENT_UNIT
-    prog["environment_rotation"] = rotation(frame.view, spec.space, frame.data.get("reflection"))
-    prog["environment_amount"] = float(spec.amount)
+class Environment(Technique):
+    name = "environment"
+    stage = MATERIAL
+    section = sections.ENVIRONMENT
+    shadings = ("phong",)
+
+    def defines(self, item, spec: sections.Environment) -> dict:
+        return {"ENVIRONMENT": True}
+
+    def bind(self, renderer, prog, item, frame, spec: sections.Environment) -> None:
+        if "environment_map" not in prog:
+            return  # a pass's own program (shadows, picking, …) has no such block
+        cube_for(renderer, frame, spec).use(location=ENVIRONMENT_UNIT)
+        prog["environment_map"] = ENVIRONMENT_UNIT
+        prog["environment_rotation"] = rotation(frame.view, spec.space, frame.reflection)
+        prog["environment_amount"] = float(spec.amount)
+
+
+ENVIRONMENT = Environment()

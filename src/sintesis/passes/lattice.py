@@ -9,18 +9,24 @@ shading (it only needs texture coordinates).
 
 from __future__ import annotations
 
-from . import sections
-
-SHADINGS = ("unlit", "flat", "gouraud", "phong")
-
-
-def defines(item) -> dict:
-    return {"LATTICE": True}
+from ..render.technique import ALL_SHADINGS, MATERIAL, Technique
+from ..scene.sections import realism
 
 
-def bind(renderer, prog, item, frame) -> None:
-    if "lattice_repeat" not in prog:
-        return  # a pass's own program (shadows, picking, …) has no such block
-    spec = sections.lattice(item.material.features["lattice"])
-    prog["lattice_repeat"] = tuple(float(x) for x in spec.repeat)
-    prog["lattice_size"] = tuple(float(x) for x in spec.size)
+class Lattice(Technique):
+    name = "lattice"
+    stage = MATERIAL
+    section = realism.LATTICE
+    shadings = ALL_SHADINGS
+
+    def defines(self, item, spec: realism.Lattice) -> dict:
+        return {"LATTICE": True}
+
+    def bind(self, renderer, prog, item, frame, spec: realism.Lattice) -> None:
+        if "lattice_repeat" not in prog:
+            return  # a pass's own program (shadows, picking, …) has no such block
+        prog["lattice_repeat"] = tuple(float(x) for x in spec.repeat)
+        prog["lattice_size"] = tuple(float(x) for x in spec.size)
+
+
+LATTICE = Lattice()

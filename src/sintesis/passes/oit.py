@@ -26,66 +26,54 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ..gl import _glcalls as glc
-from ..gl.target import RenderTarget
-from ..render.renderer import Frame
+from ..gl.target import RenderTarget, blit_depth
+from ..render.frame import Frame
+from ..render.technique import TRANSPARENT, Technique
 from ..scene.scene import DrawItem
 from . import transparency
 from ._fullscreen import draw_fullscreen
 
-# The two blend equations of the method, as gl_state presets.
-
-READ_FRAMEBUFFER, DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
-DEPTH_BUFFER_BIT, NEAREST = 0x00000100, 0x2600
 ACCUMULATION_UNIT, REVEALAGE_UNIT = 0, 1
 
 
 class _Targets:
-    def __init__(self, ctx, size: tuple[int, int]):
-        self.size = size
-        self.accumulation = RenderTarget(ctx, *size, dtype="f4")
-        self.revealage = RenderTarget(ctx, *size, dtype="f4")
+    """The accumulation and revealage targets, remade when the frame's size changes."""
+
+    def __init__(self):
+        self.size: tuple[int, int] | None = None
+        self.accumulation = self.revealage = None
+
+    def at(self, ctx, size: tuple[int, int]) -> "_Targets":
+        if self.size != tuple(size):
+            self.release()
+            self.size = tuple(size)
+            self.accumulation = RenderTarget(ctx, *size, dtype="f4")
+            self.revealage = RenderTarget(ctx, *size, dtype="f4")
+        return self
 
     def release(self) -> None:
-        self.accumulation.release()
-        self.revealage.release()
+        if self.accumulation is not None:
+            self.accumulation.release()
+            self.revealage.release()
+        self.size = self.accumulation = self.revealage = None
 
 
-def _targets(renderer, size: tuple[int, int]) -> _Targets:
-    t = renderer.resources.get("oit.targets")
-    if t is None or t.size != tuple(size):
-        if t is not None:
-            t.release()
-        t = renderer.resources["oit.targets"] = _Targets(renderer.ctx, tuple(size))
-    return t
-
-
-def copy_depth(src, dst, viewport: tuple[int, int, int, int]) -> None:
-    """The opaque pass's depth into ``dst`` (resolving a multisampled source), within the viewport."""
-    gl = glc.lib()
-    x, y, w, h = viewport
-    gl.glBindFramebuffer(READ_FRAMEBUFFER, src.glo)
-    gl.glBindFramebuffer(DRAW_FRAMEBUFFER, dst.glo)
-    gl.glBlitFramebuffer(x, y, x + w, y + h, x, y, x + w, y + h, DEPTH_BUFFER_BIT, NEAREST)
-    gl.glBindFramebuffer(glc.FRAMEBUFFER, 0)
-
-
-def draw_weighted(renderer, frame: Frame, items: list[DrawItem], **state) -> None:
+def draw_weighted(renderer, frame: Frame, items: list[DrawItem], targets: _Targets) -> None:
     additive = [it for it in items if it.material.blend == "additive"]
     weighted = [it for it in items if it.material.blend != "additive"]
     if weighted:
-        t = _targets(renderer, frame.target.size)
+        t = targets.at(renderer.ctx, frame.target.size)
         t.accumulation.clear((0.0, 0.0, 0.0, 0.0))
         t.revealage.clear((1.0, 1.0, 1.0, 1.0))
         for rt in (t.accumulation, t.revealage):
-            copy_depth(frame.target.fbo, rt.fbo, frame.viewport)
-        state = {"depth_write": False, **state}
-        into_accumulation = replace(frame, target=t.accumulation)
-        for it in weighted:
-            renderer.draw_item(it, into_accumulation, defines={"OIT_PASS": 1}, blend="oit_accumulate", **state)
-        into_revealage = replace(frame, target=t.revealage)
-        for it in weighted:
-            renderer.draw_item(it, into_revealage, defines={"OIT_PASS": 2}, blend="oit_revealage", **state)
+            blit_depth(frame.target.fbo, rt.fbo, frame.viewport)  # transparent fragments behind opaque ones hidden
+        with renderer.state(depth_write=False):
+            into_accumulation = replace(frame, target=t.accumulation)
+            for it in weighted:
+                renderer.draw_item(it, into_accumulation, defines={"OIT_PASS": 1}, blend="oit_accumulate")
+            into_revealage = replace(frame, target=t.revealage)
+            for it in weighted:
+                renderer.draw_item(it, into_revealage, defines={"OIT_PASS": 2}, blend="oit_revealage")
         prog = renderer.shaders.get("passes/oit_composite")
         t.accumulation.color.use(location=ACCUMULATION_UNIT)
         t.revealage.color.use(location=REVEALAGE_UNIT)
@@ -94,4 +82,23 @@ def draw_weighted(renderer, frame: Frame, items: list[DrawItem], **state) -> Non
         frame.target.use()
         draw_fullscreen(renderer, prog, frame, depth_test=False, depth_write=False, blend="alpha")
     if additive:
-        transparency.draw_sorted(renderer, frame, additive, **state)
+        transparency.draw_sorted(renderer, frame, additive)
+
+
+class Weighted(Technique):
+    """``[render] transparency = "weighted"``: order-independent."""
+
+    name = "weighted"
+    stage = TRANSPARENT
+
+    def active(self, scene) -> bool:
+        return scene.transparency == self.name
+
+    def create_state(self, renderer) -> _Targets:
+        return _Targets()
+
+    def draw(self, renderer, frame: Frame, items: list[DrawItem]) -> None:
+        draw_weighted(renderer, frame, items, renderer.technique_state(self))
+
+
+WEIGHTED = Weighted()

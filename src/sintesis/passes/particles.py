@@ -23,14 +23,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import moderngl
 import numpy as np
 
 from ..animation.particles import ParticleSystem, plane_basis
-from ..animation.sections import MAX_STOPS, ParticleSection
 from ..errors import ParameterError
-from ..gl.state import gl_state
-from ..render.renderer import LATE_PASSES, Frame
+from ..gl.context import Buffer, VertexArray
+from ..gl.resources import MODES
+from ..render.frame import Frame
+from ..render.technique import AFTER, Technique
+from ..scene.sections.animation import MAX_STOPS, PARTICLES as PARTICLES_SECTION, ParticleSection
 
 NOISE_UNIT = 0
 SPRITE_UNIT = 1
@@ -38,18 +39,20 @@ NOISE_SIZE = 32
 MAX_STEPS = 2_000_000
 SPRITES = {"square": 0, "round": 1, "soft": 2}
 _FORMATS = {"p0": "3f", "v0": "3f", "birth": "1f", "life": "1f", "tint": "4f", "rand": "4f"}
+_POINTS, _TRIANGLE_STRIP = MODES["points"], MODES["triangle_strip"]
 
 
 def _noise_volume(renderer, seed: int):
     """Three channels of tileable noise (a displacement field), shared by systems with the same seed."""
-    key = f"particles.noise.{seed}"
-    tex = renderer.resources.get(key)
+    state = renderer.technique_state(PARTICLES)
+    key = ("noise", seed)
+    tex = state.noise.get(key)
     if tex is None:
         from ..gl.resources_textures import upload_texture3d
         from ..textures.noise import noise_texture3d
         vol = np.stack([noise_texture3d(NOISE_SIZE, seed=3 * seed + k, scale=4, octaves=2, tileable=True)
                         for k in range(3)], axis=-1)
-        tex = renderer.resources[key] = upload_texture3d(renderer.ctx, np.ascontiguousarray(vol), filter="linear")
+        tex = state.noise[key] = upload_texture3d(renderer.ctx, np.ascontiguousarray(vol), filter="linear")
     return tex
 
 
@@ -71,9 +74,9 @@ class _Simulation:
         self.b = ctx.buffer(reserve=len(self.initial))
         self.partial = ctx.buffer(reserve=len(self.initial))
         self.steps = 0
-        self.vaos: dict[tuple, moderngl.VertexArray] = {}
+        self.vaos: dict[tuple, VertexArray] = {}
 
-    def _vao(self, prog, state) -> moderngl.VertexArray:
+    def _vao(self, prog, state) -> VertexArray:
         key = (id(prog.gl), id(state))
         v = self.vaos.get(key)
         if v is None:
@@ -85,9 +88,9 @@ class _Simulation:
     def _step(self, prog, src, dst, t0: float, dt: float) -> None:
         prog["time"] = float(t0)
         prog["dt"] = float(dt)
-        self._vao(prog, src).transform(dst, mode=moderngl.POINTS, vertices=self.system.count)
+        self._vao(prog, src).transform(dst, mode=_POINTS, vertices=self.system.count)
 
-    def state_at(self, renderer, t: float) -> moderngl.Buffer:
+    def state_at(self, renderer, t: float) -> Buffer:
         s = self.system
         n = max(0, int(np.floor(t / s.dt + 1e-6)))
         if n > MAX_STEPS:
@@ -150,12 +153,11 @@ class GpuParticles:
         self.noise = _noise_volume(renderer, s.noise_seed)
         self.sprite_texture = None
         if s.texture is not None:
-            from ..render.textures import texture_cache
             from ..textures import Texture2D
             tex = Texture2D(s.texture, wrap_s="clamp", wrap_t="clamp", filter="linear", name=f"particles {s.name}")
-            self.sprite_texture = texture_cache(renderer).get(tex)
+            self.sprite_texture = renderer.textures.get(tex)
         self.sim = _Simulation(self) if s.mode == "simulate" else None
-        self.vaos: dict[tuple, moderngl.VertexArray] = {}
+        self.vaos: dict[tuple, VertexArray] = {}
         stops = np.zeros((MAX_STOPS, 4), np.float32)
         stops[:len(s.color_stops)] = s.color_stops
         sizes = np.zeros(MAX_STOPS, np.float32)
@@ -173,7 +175,7 @@ class GpuParticles:
                 out.append((self.corners, "2f", attr))
         return out
 
-    def _vao(self, prog, state=None) -> moderngl.VertexArray:
+    def _vao(self, prog, state=None) -> VertexArray:
         key = (id(prog.gl), id(state))
         v = self.vaos.get(key)
         if v is None:
@@ -219,13 +221,13 @@ class GpuParticles:
             prog.set_if_present(k, v)
         self.noise.use(location=NOISE_UNIT)
         vao = self._vao(prog, state)
-        with gl_state(self.ctx, depth_test=frame.scene.depth_test, depth_write=s.depth_write, blend=s.blend,
+        with renderer.state(depth_write=s.depth_write, blend=s.blend,
                       framebuffer=frame.target.fbo):
             self.ctx.viewport = frame.viewport
             if s.render == "point":
-                vao.render(moderngl.POINTS, vertices=s.count)
+                vao.render(_POINTS, vertices=s.count)
             else:
-                vao.render(moderngl.TRIANGLE_STRIP, vertices=self.corner_count, instances=s.count)
+                vao.render(_TRIANGLE_STRIP, vertices=self.corner_count, instances=s.count)
 
     def release(self) -> None:
         for v in self.vaos.values():
@@ -255,9 +257,7 @@ def _base(frame: Frame) -> Path:
 
 def gpu_system(renderer, spec, frame: Frame) -> GpuParticles:
     """The GPU particles for one entry of ``scene.extras["particles"]`` (made on first use)."""
-    systems = renderer.resources.get("particles")
-    if systems is None:
-        systems = renderer.resources["particles"] = _Systems()
+    systems = renderer.technique_state(PARTICLES).systems
     if isinstance(spec, ParticleSection):
         key = ("section", spec.model_dump_json(), str(_base(frame)))
     elif isinstance(spec, ParticleSystem):
@@ -272,12 +272,35 @@ def gpu_system(renderer, spec, frame: Frame) -> GpuParticles:
 
 
 def particle_pass(renderer, frame: Frame) -> None:
-    """Draw every particle system of the scene (registered in ``LATE_PASSES`` for ``"particles"``)."""
+    """Draw every particle system of the scene."""
     for spec in frame.scene.extras.get("particles") or []:
         gpu_system(renderer, spec, frame).draw(renderer, frame)
 
 
-if not any(fn is particle_pass for _, fn in LATE_PASSES):
-    LATE_PASSES.append(("particles", particle_pass))
+class _State:
+    """A renderer's particle systems (by content key) and their noise volumes (by seed)."""
 
-__all__ = ["particle_pass", "GpuParticles", "gpu_system"]
+    def __init__(self):
+        self.systems = _Systems()
+        self.noise = _Systems()
+
+    def release(self) -> None:
+        self.systems.release()
+        self.noise.release()
+
+
+class Particles(Technique):
+    name = "particles"
+    stage = AFTER
+    section = PARTICLES_SECTION
+
+    def create_state(self, renderer) -> _State:
+        return _State()
+
+    def run(self, renderer, frame: Frame) -> None:
+        particle_pass(renderer, frame)
+
+
+PARTICLES = Particles()
+
+__all__ = ["particle_pass", "GpuParticles", "gpu_system", "PARTICLES"]

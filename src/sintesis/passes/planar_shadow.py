@@ -25,11 +25,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.planes import light_vector, object_plane, plane_equation, world_plane
 from ..gl.state import Stencil, clear_stencil
-from ..render.renderer import Frame
+from ..render.frame import Frame
+from ..scene.sections import realism as sections
 from ..transforms import planar_shadow
-from . import sections
-from .planes import item_plane, light_vector, plane_equation
 
 OFFSET = (-1.0, -1.0)  # glPolygonOffset(factor, units): towards the viewer
 
@@ -38,12 +38,20 @@ def matches(item, name: str) -> bool:
     return item.name == name or item.node.name == name
 
 
+def item_plane(planes: dict, item, tolerance: float, what: str) -> tuple[np.ndarray, np.ndarray]:
+    """A draw item's world-space (point, unit normal); the object-space plane is fitted once per mesh (``planes``)."""
+    key = (id(item.mesh), tolerance)
+    if key not in planes or planes[key][0] is not item.mesh:
+        planes[key] = (item.mesh, object_plane(item.mesh, item.name, tolerance, what))
+    return world_plane(*planes[key][1], item.model)
+
+
 def shadow_matrix(light, plane: np.ndarray) -> np.ndarray:
     """Eq 7.4 for a scene light and a world plane."""
     return planar_shadow(light_vector(light), plane)
 
 
-def draw(renderer, frame: Frame, spec: sections.Shadows) -> None:
+def draw(renderer, frame: Frame, spec: sections.Shadows, planes: dict) -> None:
     light = sections.resolve_light(frame.scene.lights_at(frame.env), spec.light)
     receivers = [it for it in frame.items if matches(it, spec.receiver)]
     receiving = {it.id for it in receivers}
@@ -52,19 +60,17 @@ def draw(renderer, frame: Frame, spec: sections.Shadows) -> None:
     unlit = renderer.program_for("unlit")
     shade = {"color": (*spec.color, spec.alpha), "use_vertex_color": False}
     offset = OFFSET if spec.polygon_offset is True else (tuple(spec.polygon_offset) if spec.polygon_offset else None)
-    depth = frame.scene.depth_test
     for rec in receivers:
         plane = np.asarray(spec.plane, np.float64) if spec.plane else \
-            plane_equation(*item_plane(renderer, rec, spec.tolerance, "shadow receiver"))
+            plane_equation(*item_plane(planes, rec, spec.tolerance, "shadow receiver"))
         S = shadow_matrix(light, plane)
         # 1. The receiver, writing 1 into the stencil where it is visible.
         clear_stencil(0)
-        renderer.draw_item(rec, frame, depth_test=depth,
-                           stencil=Stencil("always", 1, zpass="replace") if spec.stencil else None)
+        renderer.draw_item(rec, frame, stencil=Stencil("always", 1, zpass="replace") if spec.stencil else None)
         # 2. The casters flattened onto its plane: blended, offset, only on the receiver, once per pixel.
         once_on_receiver = Stencil("equal", 1, zpass="incr") if spec.stencil else None
         for c in casters:
             renderer.draw_item(c, frame, program=unlit, model=(S @ c.model).astype(np.float32), uniforms=shade,
-                               depth_test=depth, depth_write=False, blend="alpha" if spec.alpha < 1 else None,
+                               depth_write=False, blend="alpha" if spec.alpha < 1 else None,
                                polygon_offset=offset, stencil=once_on_receiver, cull=False)
-        frame.data["drawn"].add(rec.id)
+        frame.drawn.add(rec.id)

@@ -29,8 +29,8 @@ from dataclasses import replace
 import numpy as np
 
 from .. import transforms as T
-from ..render.renderer import Frame
-from . import sections
+from ..render.frame import Frame
+from ..scene.sections import realism as sections
 from ._units import SHADOW_UNIT
 
 DEPTH_OFFSET = (2.0, 4.0)   # glPolygonOffset in the depth pass: slope-scaled, against acne
@@ -39,7 +39,7 @@ MAX_FOV = np.radians(150.0)
 NDC_TO_TEXTURE = np.array([[0.5, 0, 0, 0.5], [0, 0.5, 0, 0.5], [0, 0, 0.5, 0.5], [0, 0, 0, 1]], dtype=np.float64)
 
 
-class _DepthTarget:
+class DepthTarget:
     """A depth texture and its framebuffer (what :meth:`Renderer.draw_item` needs of a target: ``fbo``)."""
 
     def __init__(self, ctx, size: int):
@@ -84,35 +84,35 @@ def _up(d: np.ndarray) -> np.ndarray:
     return np.array([0.0, 0.0, 1.0]) if abs(d[1]) > 0.9 * np.linalg.norm(d) else np.array([0.0, 1.0, 0.0])
 
 
-def prepare(renderer, frame: Frame, spec: sections.Shadows) -> None:
+def prepare(renderer, frame: Frame, spec: sections.Shadows, targets: dict) -> None:
     """Draw the depth from the light and turn on ``SHADOW_MAP`` for this frame's material programs."""
     lights = frame.scene.lights_at(frame.env)
     light = sections.resolve_light(lights, spec.light)
     index = next(i for i, l in enumerate(lights) if l is light)
     casters = [it for it in frame.items if not it.material.transparent
-               and it.mesh.mode in ("triangles", "triangle_strip", "triangle_fan")]
+               and it.mesh.is_surface]
     lo, hi = frame.scene.bounds(items=frame.items)
     light_view, light_proj = light_matrices(light, lo, hi)
-    key = f"shadow_map.{spec.size}"
-    target = renderer.resources.get(key)
+    target = targets.get(spec.size)
     if target is None:
-        target = renderer.resources[key] = _DepthTarget(renderer.ctx, spec.size)
+        target = targets[spec.size] = DepthTarget(renderer.ctx, spec.size)
     depth_prog = renderer.shaders.get("passes/shadow_depth")
     light_frame = replace(frame, view=light_view, projection=light_proj, viewport=(0, 0, *target.size),
-                          target=target, data={})
+                          target=target, defines={}, uniforms={}, drawn=set(), per_fragment=False)
     ctx = renderer.ctx
     ctx.scissor = None  # the frame's scissor is its viewport in the image, not in the map
-    target.fbo.use()
-    target.fbo.clear(depth=1.0)
-    for it in casters:
-        renderer.draw_item(it, light_frame, program=depth_prog, polygon_offset=DEPTH_OFFSET, cull=False)
+    with renderer.state(framebuffer=target.fbo, depth_test=True):
+        target.fbo.clear(depth=1.0)
+        for it in casters:
+            renderer.draw_item(it, light_frame, program=depth_prog, polygon_offset=DEPTH_OFFSET, cull=False)
     ctx.scissor = frame.viewport
     frame.target.use()
     ctx.viewport = frame.viewport
     target.depth.use(location=SHADOW_UNIT)
     world_to_map = NDC_TO_TEXTURE @ light_proj @ light_view
-    frame.data["shadow_world_to_map"] = world_to_map  # a mirror needs it for its reflected scene
-    frame.data.setdefault("defines", {})["SHADOW_MAP"] = True
-    frame.data.setdefault("uniforms", {}).update(
+    frame.shadow_world_to_map = world_to_map  # a mirror needs it for its reflected scene
+    frame.defines["SHADOW_MAP"] = True
+    frame.per_fragment = True  # per-vertex lighting cannot be shadowed per pixel
+    frame.uniforms.update(
         shadow_map=SHADOW_UNIT, shadow_matrix=(world_to_map @ np.linalg.inv(frame.view)).astype(np.float32),
         shadow_light=index, shadow_pcf=int(spec.pcf), shadow_bias=float(spec.bias))

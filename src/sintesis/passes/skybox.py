@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..render.renderer import SCENE_PASSES, Frame
-from . import sections
+from ..render.frame import Frame
+from ..render.technique import BACKGROUND, Technique
+from ..scene.sections import realism
 from ._fullscreen import draw_fullscreen
 from ._units import ENVIRONMENT_UNIT
 
@@ -25,16 +26,24 @@ def inverse_view_projection(view: np.ndarray, projection: np.ndarray) -> np.ndar
     return np.linalg.inv(np.asarray(projection, dtype=np.float64) @ rot).astype(np.float32)
 
 
-def draw_skybox(renderer, frame: Frame, view: np.ndarray | None = None, **state) -> None:
+def draw_skybox(renderer, frame: Frame, view: np.ndarray | None = None) -> None:
     """Draw the scene's skybox with ``view`` (the frame's by default; a mirror passes its reflected one)."""
-    from ..render.textures import texture_cache
-    sky = sections.skybox(frame.scene.extras["skybox"])
+    sky = realism.skybox(frame.scene.extras["skybox"])
     prog = renderer.shaders.get("passes/skybox")
-    texture_cache(renderer).get(sky.cube).use(location=ENVIRONMENT_UNIT)
+    renderer.textures.get(sky.cube).use(location=ENVIRONMENT_UNIT)
     prog["environment_map"] = ENVIRONMENT_UNIT
     prog["inverse_view_projection"] = inverse_view_projection(frame.view if view is None else view, frame.projection)
     prog.set_if_present("srgb_output", frame.scene.output == "srgb")
-    draw_fullscreen(renderer, prog, frame, **{"depth_test": False, "depth_write": False, **state})
+    draw_fullscreen(renderer, prog, frame, depth_test=False, depth_write=False)
 
 
-SCENE_PASSES.append(("skybox", draw_skybox))
+class Skybox(Technique):
+    name = "skybox"
+    stage = BACKGROUND
+    section = realism.SKYBOX
+
+    def run(self, renderer, frame: Frame) -> None:
+        draw_skybox(renderer, frame)
+
+
+SKYBOX = Skybox()

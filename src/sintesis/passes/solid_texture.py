@@ -20,10 +20,10 @@ from __future__ import annotations
 
 from ..errors import ParameterError
 from ..limits import limit
-from . import sections
+from ..render.technique import MATERIAL, Technique
+from ..scene.sections import realism
 from ._units import SOLID_UNIT
 
-SHADINGS = ("unlit", "phong")
 KINDS = {"wood": 0, "marble": 1, "noise": 2}
 NOISE_SCALE = 4      # lattice cells across the volume (the numpy references in textures/solid.py assume it)
 NOISE_OCTAVES = 4
@@ -40,9 +40,8 @@ class _Volumes(dict):
 def noise_volume(renderer, size: int, seed: int, what: str = "solid_texture"):
     """The uploaded noise volume for (size, seed), made once per renderer."""
     from ..gl.resources_textures import check_texture3d_size
-    from ..render.textures import texture_cache
     from ..textures import Texture3D, noise_texture3d
-    volumes = renderer.resources.setdefault("solid_texture.volumes", _Volumes())
+    volumes = renderer.technique_state(SOLID_TEXTURE)
     key = (int(size), int(seed))
     tex = volumes.get(key)
     if tex is None:
@@ -52,21 +51,31 @@ def noise_volume(renderer, size: int, seed: int, what: str = "solid_texture"):
                                  "(SINTESIS_MAX_TEXTURE3D_SIZE)")
         volume = noise_texture3d(size, seed=seed, scale=NOISE_SCALE, octaves=NOISE_OCTAVES, tileable=True)
         tex = volumes[key] = Texture3D(volume, filter="linear", name=f"noise {size}³ seed {seed}")
-    return texture_cache(renderer).get(tex)
+    return renderer.textures.get(tex)
 
 
-def defines(item) -> dict:
-    return {"SOLID_TEXTURE": True}
+class SolidTexture(Technique):
+    name = "solid_texture"
+    stage = MATERIAL
+    section = realism.SOLID_TEXTURE
+    shadings = ("unlit", "phong")
+
+    def create_state(self, renderer) -> _Volumes:
+        return _Volumes()
+
+    def defines(self, item, spec: realism.SolidTexture) -> dict:
+        return {"SOLID_TEXTURE": True}
+
+    def bind(self, renderer, prog, item, frame, spec: realism.SolidTexture) -> None:
+        if "solid_kind" not in prog:
+            return  # a pass's own program (shadows, picking, …) has no such block
+        noise_volume(renderer, spec.size, spec.seed, f"object {item.name!r}: solid_texture").use(location=SOLID_UNIT)
+        prog["noise3d"] = SOLID_UNIT
+        prog["solid_kind"] = KINDS[spec.kind]
+        prog["solid_s1"] = float(spec.s1)
+        prog["solid_s2"] = float(spec.s2)
+        colors = spec.colors or DEFAULT_COLORS
+        prog.set_if_present("solid_colors", [tuple(map(float, c)) for c in colors])
 
 
-def bind(renderer, prog, item, frame) -> None:
-    if "solid_kind" not in prog:
-        return  # a pass's own program (shadows, picking, …) has no such block
-    spec = sections.solid_texture(item.material.features["solid_texture"])
-    noise_volume(renderer, spec.size, spec.seed, f"object {item.name!r}: solid_texture").use(location=SOLID_UNIT)
-    prog["noise3d"] = SOLID_UNIT
-    prog["solid_kind"] = KINDS[spec.kind]
-    prog["solid_s1"] = float(spec.s1)
-    prog["solid_s2"] = float(spec.s2)
-    colors = spec.colors or DEFAULT_COLORS
-    prog.set_if_present("solid_colors", [tuple(map(float, c)) for c in colors])
+SOLID_TEXTURE = SolidTexture()

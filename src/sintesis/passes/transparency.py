@@ -21,14 +21,31 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..render.renderer import Frame
+from ..render.frame import Frame
+from ..render.technique import TRANSPARENT, Technique
 from ..scene.scene import DrawItem
 
 
-def draw_sorted(renderer, frame: Frame, items: list[DrawItem], pre: np.ndarray | None = None, **state) -> None:
+def draw_sorted(renderer, frame: Frame, items: list[DrawItem], pre: np.ndarray | None = None) -> None:
     """Listing 7.1 for ``items``; ``pre`` multiplies each model matrix on the left (a mirror's reflection)."""
     view = frame.view if pre is None else frame.view @ pre
     for it in renderer.back_to_front(items, view):
         model = None if pre is None else (pre @ it.model).astype(np.float32)
         # glEnable(GL_BLEND); glBlendFunc(...); glDepthMask(GL_FALSE); draw; glDisable(GL_BLEND); glDepthMask(GL_TRUE)
-        renderer.draw_item(it, frame, model=model, **{"depth_write": False, "blend": it.material.blend, **state})
+        renderer.draw_item(it, frame, model=model, depth_write=False, blend=it.material.blend)
+
+
+class Sorted(Technique):
+    """``[render] transparency = "sorted"`` (the default): Listing 7.1."""
+
+    name = "sorted"
+    stage = TRANSPARENT
+
+    def active(self, scene) -> bool:
+        return scene.transparency == self.name
+
+    def draw(self, renderer, frame: Frame, items: list[DrawItem]) -> None:
+        draw_sorted(renderer, frame, items)
+
+
+SORTED = Sorted()

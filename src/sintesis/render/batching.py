@@ -21,9 +21,9 @@ import numpy as np
 
 from ..scene.revision import current as revision
 from ..scene.scene import DrawItem
+from .faces import face_state
 
 MIN_INSTANCES = 3  # below this, single draws are as cheap
-_TRIANGLES = ("triangles", "triangle_strip", "triangle_fan")
 
 
 def material_key(m) -> tuple:
@@ -114,38 +114,55 @@ class _Plan:
             groups[(id(it.mesh), mk, bool(dets[i] < 0))].append(i)
         self.groups = []
         for (_, _, mirrored), idx in groups.items():
-            m = items[idx[0]].material
-            # Objects a technique draws with its own program (FEATURE_PROGRAMS, e.g. chapter 12's animate) go one by one.
-            single = len(idx) < MIN_INSTANCES or _has_feature_program(m)
-            self.groups.append(_Group(items, idx, models, mirrored, single))
+            self.groups.append(_Group(items, idx, models, mirrored, len(idx) < MIN_INSTANCES))
 
 
 MAX_PLANS = 8  # lists of items kept per renderer: the frame's opaque objects, a mirror's reflection, …
 
 
-def plan_for(renderer, items: list[DrawItem], pre: np.ndarray | None) -> _Plan:
-    """The batching plan of these items, reused while they are the same objects and the scene is unchanged."""
-    plans = renderer.resources.get("batch_plans")
-    if plans is None:
-        plans = renderer.resources["batch_plans"] = _Plans()
-    now = revision()
-    if plans.revision != now:
-        plans.clear()
-        plans.revision = now
-    key = (None if pre is None else np.asarray(pre, dtype=np.float32).tobytes(), len(items))
-    plan = plans.get(key)
-    if plan is None or plan.items != items:  # DrawItems compare by identity: a C loop over the list
-        if len(plans) >= MAX_PLANS:
-            plans.clear()
-        plan = plans[key] = _Plan(list(items), pre)
-    return plan
+class Batches:
+    """A renderer's batching plans (kept while the scene graph stands) and per-(mesh, program) instance buffers."""
 
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self.plans: dict[tuple, _Plan] = {}
+        self.revision = -1
+        self.buffers: dict[tuple, Any] = {}
 
-class _Plans(dict):
-    revision = -1
+    def plan_for(self, items: list[DrawItem], pre: np.ndarray | None) -> _Plan:
+        """The batching plan of these items, reused while they are the same objects and the scene is unchanged."""
+        now = revision()
+        if self.revision != now:
+            self.plans.clear()
+            self.revision = now
+        key = (None if pre is None else np.asarray(pre, dtype=np.float32).tobytes(), len(items))
+        plan = self.plans.get(key)
+        if plan is None or plan.items != items:  # DrawItems compare by identity: a C loop over the list
+            if len(self.plans) >= MAX_PLANS:
+                self.plans.clear()
+            plan = self.plans[key] = _Plan(list(items), pre)
+        return plan
+
+    def instance_buffer(self, mesh_key: int, prog, nbytes: int):
+        """A per-(mesh, program) instance buffer, grown (orphaned) when a frame needs more."""
+        key = (mesh_key, id(prog.gl))
+        buf = self.buffers.get(key)
+        if buf is None:
+            buf = self.buffers[key] = self.ctx.buffer(reserve=max(nbytes, 25 * 4 * 64), dynamic=True)
+        elif buf.size < nbytes:
+            buf.orphan(max(nbytes, buf.size * 2))
+        return buf
 
     def release(self) -> None:
-        self.clear()
+        self.plans.clear()
+        for b in self.buffers.values():
+            b.release()
+        self.buffers.clear()
+
+
+def plan_for(renderer, items: list[DrawItem], pre: np.ndarray | None) -> _Plan:
+    """The batching plan of these items for ``renderer``."""
+    return renderer.batches.plan_for(items, pre)
 
 
 def draw_batched(renderer, items: list[DrawItem], frame, pre: np.ndarray | None = None, **state) -> None:
@@ -162,13 +179,7 @@ def draw_batched(renderer, items: list[DrawItem], frame, pre: np.ndarray | None 
         _draw_instanced(renderer, g, frame, extra)
 
 
-def _has_feature_program(material) -> bool:
-    from .renderer import FEATURE_PROGRAMS
-    return bool(material.features) and any(k in material.features for k in FEATURE_PROGRAMS)
-
-
 def _draw_instanced(renderer, group: _Group, frame, state: dict) -> None:
-    from ..gl.state import gl_state
     item = group.first
     defines = {"INSTANCED": True}
     if group.material_columns is not None:
@@ -176,33 +187,11 @@ def _draw_instanced(renderer, group: _Group, frame, state: dict) -> None:
     prog = renderer.material_program(item, defines, frame)
     data = group.instance_data(frame.view)
     gpu = renderer.meshes.get(item.mesh)
-    buf = _instance_buffer(renderer, id(item.mesh), prog, len(data))
+    buf = renderer.batches.instance_buffer(id(item.mesh), prog, len(data))
     buf.write(data)
     renderer.set_material_uniforms(prog, item, frame)
-    state.setdefault("cull", not item.material.double_sided and item.mesh.mode in _TRIANGLES)
-    state.setdefault("front_face", "cw" if group.mirrored else "ccw")
-    with gl_state(renderer.ctx, framebuffer=frame.target.fbo, **state):
+    for k, v in face_state(item.material, item.mesh, group.mirrored).items():
+        state.setdefault(k, v)
+    with renderer.state(framebuffer=frame.target.fbo, **state):
         renderer.ctx.viewport = frame.viewport
         gpu.render_instanced(prog, buf, len(group.models))
-
-
-class _Buffers(dict):
-    def release(self) -> None:
-        for b in self.values():
-            b.release()
-        self.clear()
-
-
-def _instance_buffer(renderer, mesh_key: int, prog, nbytes: int):
-    """A per-(mesh, program) instance buffer, grown (orphaned) when a frame needs more."""
-    pool = renderer.resources.get("instances")
-    if pool is None:
-        pool = renderer.resources["instances"] = _Buffers()
-    key = (mesh_key, id(prog.gl))
-    buf = pool.get(key)
-    if buf is None or buf.size < nbytes:
-        if buf is None:
-            buf = pool[key] = renderer.ctx.buffer(reserve=max(nbytes, 25 * 4 * 64), dynamic=True)
-        else:
-            buf.orphan(max(nbytes, buf.size * 2))
-    return buf

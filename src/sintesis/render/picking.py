@@ -20,25 +20,23 @@ the answer is the same as for the whole buffer, at a fraction of the cost.
 
 from __future__ import annotations
 
-import ctypes
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
-import moderngl
 import numpy as np
 
 from ..errors import ParameterError
-from ..gl import _glcalls as glc
+from ..gl.context import Context, set_dither, set_framebuffer_srgb
+from ..gl.target import MultiTarget
 from ..scene.camera import Camera
 from ..scene.scene import DrawItem, Scene
-from .renderer import Frame, Renderer
+from .faces import face_state
+from .frame import Frame
+from .renderer import Renderer
 
 MAX_ID = (1 << 24) - 1
 BACKGROUND = 0
 NO_PRIMITIVE = -1
-_GL_COLOR = 0x1800
-_GL_DITHER = 0x0BD0
-_GL_FRAMEBUFFER_SRGB = 0x8DB9
 PROGRAM = "picking/id"
 
 
@@ -154,75 +152,24 @@ def _make_pick(i, item, x, y, prim, inst, depth, frames, height) -> Pick:
 
 
 # --- the pass -------------------------------------------------------------
-class _AllAttachments:
-    """A framebuffer whose ``color_mask`` takes one RGBA mask for every attachment.
-
-    :func:`~sintesis.gl.state.gl_state` sets a single 4-tuple, which moderngl
-    accepts only for a one-attachment framebuffer; the picking target has two.
-    """
-
-    def __init__(self, fbo: moderngl.Framebuffer):
-        self._fbo = fbo
-
-    @property
-    def color_mask(self):
-        return self._fbo.color_mask
-
-    @color_mask.setter
-    def color_mask(self, mask) -> None:
-        mask = tuple(mask)
-        if len(mask) == 4 and all(isinstance(m, bool) for m in mask):
-            mask = [mask] * len(self._fbo.color_attachments)
-        self._fbo.color_mask = mask
-
-    def __getattr__(self, name):
-        return getattr(self._fbo, name)
-
-    def __setattr__(self, name, value):
-        if name == "_fbo" or name == "color_mask":
-            object.__setattr__(self, name, value)
-        else:
-            setattr(self._fbo, name, value)
-
-
-class PickTarget:
+class PickTarget(MultiTarget):
     """Listing 10.2's framebuffer: an RGB(A)8 ID colour, an integer primitive/instance buffer, depth."""
 
-    def __init__(self, ctx: moderngl.Context, width: int, height: int):
-        self.ctx, self.size = ctx, (int(width), int(height))
-        self.color = ctx.texture(self.size, 4, dtype="f1")
-        self.primitive = ctx.texture(self.size, 2, dtype="i4")
-        self.depth = ctx.depth_texture(self.size)
-        for t in (self.color, self.primitive, self.depth):
-            t.filter = (moderngl.NEAREST, moderngl.NEAREST)
-        self.framebuffer = ctx.framebuffer([self.color, self.primitive], self.depth)
-        self.fbo = _AllAttachments(self.framebuffer)
+    def __init__(self, ctx: Context, width: int, height: int):
+        super().__init__(ctx, (width, height), [(4, "f1"), (2, "i4")])
+        self.color, self.primitive = self.textures
 
     def clear(self) -> None:
-        self.framebuffer.use()
-        self.framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-        # An integer attachment must be cleared with integers (glClear's float colour is undefined there).
-        glc.lib().glClearBufferiv(_GL_COLOR, 1, (ctypes.c_int * 4)(NO_PRIMITIVE, 0, 0, 0))
+        super().clear((0.0, 0.0, 0.0, 0.0), depth=1.0, integers={1: (NO_PRIMITIVE, 0, 0, 0)})
 
     def read_pixel(self, gx: int, gy: int) -> tuple[int, int, int, float]:
         vp = (gx, gy, 1, 1)
-        rgb = np.frombuffer(self.framebuffer.read(viewport=vp, components=4, attachment=0, alignment=1), np.uint8)
-        pi = np.frombuffer(self.framebuffer.read(viewport=vp, components=2, attachment=1, dtype="i4", alignment=1), np.int32)
-        d = np.frombuffer(self.framebuffer.read(viewport=vp, components=1, attachment=-1, dtype="f4", alignment=1), np.float32)
-        return int(decode_ids(rgb[:3])), int(pi[0]), int(pi[1]), float(d[0])
+        rgb, pi, d = self.read(0, vp)[0, 0], self.read(1, vp)[0, 0], self.read_depth(vp)[0, 0]
+        return int(decode_ids(rgb[:3])), int(pi[0]), int(pi[1]), float(d)
 
     def read_all(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        w, h = self.size
-        rgb = np.frombuffer(self.framebuffer.read(components=4, attachment=0, alignment=1), np.uint8).reshape(h, w, 4)
-        pi = np.frombuffer(self.framebuffer.read(components=2, attachment=1, dtype="i4", alignment=1), np.int32).reshape(h, w, 2)
-        d = np.frombuffer(self.framebuffer.read(components=1, attachment=-1, dtype="f4", alignment=1), np.float32).reshape(h, w)
+        rgb, pi, d = self.read(0), self.read(1), self.read_depth()
         return decode_ids(rgb)[::-1].copy(), pi[::-1, :, 0].copy(), pi[::-1, :, 1].copy(), d[::-1].copy()
-
-    def release(self) -> None:
-        from ..gl.target import unbind_before_delete
-        unbind_before_delete(self.ctx, (self.framebuffer.glo,))
-        for o in (self.framebuffer, self.color, self.primitive, self.depth):
-            o.release()
 
 
 def draw_ids(renderer: Renderer, frame: Frame, item: DrawItem, object_id: int, instances: int = 1,
@@ -265,8 +212,6 @@ _ID_LAYOUT = (("in_instance_model", "16f"), ("in_instance_id", "1u"))
 
 def _draw_ids_instanced(renderer: Renderer, frame: Frame, group: list[DrawItem], models: np.ndarray,
                         double_sided: bool, mirrored: bool, point_size: float) -> None:
-    from ..gl.state import gl_state
-    from .batching import _instance_buffer
     ids = np.array([it.id if it.node.pickable else BACKGROUND for it in group], dtype=np.uint32)
     if ids.max() > MAX_ID:
         raise ParameterError(f"picking ID {int(ids.max())} does not fit in 24 bits (at most {MAX_ID} objects)")
@@ -276,14 +221,12 @@ def _draw_ids_instanced(renderer: Renderer, frame: Frame, group: list[DrawItem],
     data.view(np.uint32)[:, 16] = ids
     prog = renderer.shaders.get(PROGRAM, {"INSTANCED": True})
     first = group[0]
-    buf = _instance_buffer(renderer, ("picking", id(first.mesh)), prog, data.nbytes)
+    buf = renderer.batches.instance_buffer(("picking", id(first.mesh)), prog, data.nbytes)
     buf.write(data.tobytes())
     prog.set_if_present("view", frame.view)
     prog.set_if_present("projection", frame.projection)
     prog.set_if_present("point_size", point_size)
-    cull = not double_sided and first.mesh.mode in ("triangles", "triangle_strip", "triangle_fan")
-    with gl_state(renderer.ctx, framebuffer=frame.target.fbo, blend=None, cull=cull,
-                  front_face="cw" if mirrored else "ccw"):
+    with renderer.state(framebuffer=frame.target.fbo, blend=None, **face_state(first.material, first.mesh, mirrored)):
         renderer.ctx.viewport = frame.viewport
         renderer.meshes.get(first.mesh).render_instanced(prog, buf, n, layout=_ID_LAYOUT)
 
@@ -335,11 +278,11 @@ class Picker:
 
     @property
     def target(self) -> PickTarget:
-        t = self.renderer.resources.get("picking.target")
+        t = self.renderer.resources.get(PickTarget)
         if t is None or t.size != self.renderer.size:
             if t is not None:
                 t.release()
-            t = self.renderer.resources["picking.target"] = PickTarget(self.renderer.ctx, *self.renderer.size)
+            t = self.renderer.resources[PickTarget] = PickTarget(self.renderer.ctx, *self.renderer.size)
         return t
 
     def draw(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
@@ -349,9 +292,8 @@ class Picker:
         frames = r.frames(scene, time, overrides, camera, target)
         if frames and frames[0].items and max(it.id for it in frames[0].items) > MAX_ID:
             raise ParameterError(f"the scene has more than {MAX_ID} objects: picking IDs are 24-bit colours")
-        gl = glc.lib()
-        gl.glDisable(_GL_DITHER)
-        gl.glDisable(_GL_FRAMEBUFFER_SRGB)
+        set_dither(False)
+        set_framebuffer_srgb(False)
         ctx.scissor = scissor
         target.clear()
         try:
@@ -368,7 +310,7 @@ class Picker:
                 draw_id_pass(r, frame, items)
         finally:
             ctx.scissor = None
-            gl.glEnable(_GL_DITHER)
+            set_dither(True)
         self.renders += 1
         return frames
 
@@ -398,9 +340,9 @@ class Picker:
 
 def picker_for(renderer: Renderer) -> Picker:
     """The renderer's picker (one per renderer)."""
-    p = renderer.resources.get("picking.picker")
+    p = renderer.resources.get(Picker)
     if p is None:
-        p = renderer.resources["picking.picker"] = Picker(renderer)
+        p = renderer.resources[Picker] = Picker(renderer)
     return p
 
 
@@ -425,6 +367,6 @@ def draw_selection(renderer: Renderer, frame: Frame, item: DrawItem, color=(1.0,
                            depth_write=False, blend="alpha")
     finally:
         ctx.depth_func = "<"
-    if item.mesh.mode in ("triangles", "triangle_strip", "triangle_fan"):
+    if item.mesh.is_surface:
         renderer.draw_item(item, frame, program=unlit, uniforms={"color": (*rgba[:3], 1.0), "use_vertex_color": False},
                            depth_test=False, wireframe=True, cull=False)

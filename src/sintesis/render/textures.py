@@ -17,10 +17,8 @@ from ..textures import Texture2D, load_texture
 
 
 def texture_cache(renderer) -> TextureCache:
-    cache = renderer.resources.get("textures")
-    if cache is None:
-        cache = renderer.resources["textures"] = TextureCache(renderer.ctx)
-    return cache
+    """The renderer's texture cache (one per renderer, released with it)."""
+    return renderer.textures
 
 
 def resolve(renderer, spec: Any) -> tuple[Texture2D, int, tuple[float, float]]:
@@ -29,7 +27,7 @@ def resolve(renderer, spec: Any) -> tuple[Texture2D, int, tuple[float, float]]:
         return spec, -1, (1.0, 1.0)
     tex = spec.get("texture")
     if tex is None:  # a spec built by hand: read the file once per renderer
-        files = renderer.resources.setdefault("texture_files", _Files())
+        files = renderer.resources.setdefault(_Files, _Files())
         key = str(spec["path"])
         tex = files.get(key)
         if tex is None:

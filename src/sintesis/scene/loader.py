@@ -24,8 +24,8 @@ from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
 from .node import Node
 from .scene import Param, Scene, View
-from ..passes import sections as realism  # chapters 7–8: mirrors, shadows, cube maps, bump and height maps
-from .schema import EXTRA_SECTIONS, OBJECT_FEATURES, CameraSection, MaterialSection, ObjectSection, SceneFile
+from .schema import CameraSection, MaterialSection, ObjectSection, SceneFile
+from .sections import OBJECT_SECTIONS, SCENE_SECTIONS, SECTIONS
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -262,17 +262,18 @@ class _Builder:
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
                       samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
                       output=d.render.output, source=self.path, menu=list(d.menu),
-                      extras={k: getattr(d, k) for k in EXTRA_SECTIONS if getattr(d, k, None)})
-        # Chapters 7–8: mirrors, shadows and the skybox as plain data (cube maps read now), checked
-        # against the objects they name (a mirror must be planar).
-        for k, load in realism.SECTIONS.items():
-            if k in scene.extras:
+                      transparency=d.render.transparency,
+                      extras={k: getattr(d, k) for k in SCENE_SECTIONS if getattr(d, k, None)})
+        # The techniques' sections as plain data (cube maps read now), then the checks that need the
+        # whole scene (a mirror names a planar object).
+        for k, sec in SCENE_SECTIONS.items():
+            if k in scene.extras and sec.convert is not None:
                 self.where = ""  # the messages name their key
-                scene.extras[k] = self._technique(load, scene.extras[k])
-        if d.render.transparency != "sorted":
-            scene.extras["transparency"] = d.render.transparency
+                scene.extras[k] = self._technique(sec.convert, scene.extras[k])
         self.where = ""
-        self._technique(lambda sc, _resolve: realism.check_scene(sc), scene)
+        for sec in SECTIONS:
+            if sec.check is not None:
+                self._technique(lambda sc, _resolve, check=sec.check: check(sc), scene)
         # Check every expression once now, so a bad name fails at load, not mid-render.
         self.where = ""
         try:
@@ -334,19 +335,19 @@ class _Builder:
         features = dict(base.features)
         if o.texcoords is not None:
             features["texcoords"] = o.texcoords
-        for k in OBJECT_FEATURES:
+        for k in OBJECT_SECTIONS:
             if getattr(o, k, None) is not None:
                 features[k] = getattr(o, k)
-        for k, load in realism.FEATURES.items():  # chapter 8: read cube maps, normal and height maps now
-            if k in features:
+        if isinstance(o.alpha, str):  # alpha = "expression": a fade (chapter 12), same as animate.alpha
+            from .sections.animation import AnimateSection
+            anim = features.get("animate") or AnimateSection()
+            features["animate"] = anim if anim.alpha is not None else anim.model_copy(update={"alpha": o.alpha})
+        for k, sec in OBJECT_SECTIONS.items():  # read cube maps, normal and height maps now
+            if k in features and sec.convert is not None:
                 if features[k] is False:
                     del features[k]
                     continue
-                features[k] = self._technique(load, features[k])
-        if isinstance(o.alpha, str):  # alpha = "expression": a fade (chapter 12), same as animate.alpha
-            from ..animation.sections import AnimateSection
-            anim = features.get("animate") or AnimateSection()
-            features["animate"] = anim if anim.alpha is not None else anim.model_copy(update={"alpha": o.alpha})
+                features[k] = self._technique(sec.convert, features[k])
         if features:
             changes["features"] = features
         return base.with_(**changes)
@@ -399,12 +400,12 @@ class _Builder:
         self.where = f"{where}: "
         mesh = self.mesh(o.mesh)
         material = self.material(o)
-        if mesh is not None and mesh.mode in ("triangles", "triangle_strip", "triangle_fan"):
+        if mesh is not None and mesh.is_surface:
             if o.normals == "flat" or (material.shading == "flat"):
                 mesh = self._cached(("flat", id(mesh)), lambda: mesh.with_flat_normals())
             elif o.normals == "smooth" or (o.normals == "auto" and not mesh.has("normal")):
                 mesh = self._cached(("smooth", id(mesh)), lambda: mesh.with_smooth_normals())
-            if any(k in material.features for k in realism.NEEDS_TANGENTS) and not mesh.has("tangent"):
+            if any(OBJECT_SECTIONS[k].needs_tangents for k in material.features if k in OBJECT_SECTIONS) and not mesh.has("tangent"):
                 base = mesh  # bump mapping (section 8.4) needs tangents from the texture coordinates
                 mesh = self._cached(("tangents", id(base)), lambda: self._technique(lambda m, _r: m.with_tangents(), base))
         ops = [(k, v) for op in o.transform for k, v in op.items()]
@@ -414,7 +415,7 @@ class _Builder:
                     visible=o.visible, pickable=o.pickable)
 
     def _technique(self, load, value):
-        """Run a chapter 7–8 loader; its errors become one line naming the file and the key."""
+        """Run a section's converter or check; its errors become one line naming the file and the key."""
         try:
             return load(value, self.resolve)
         except SintesisError as exc:

@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
-from .revision import Tracked
+from .revision import Tracked, TrackedDict
+from .sections import OBJECT_SECTIONS, convert_features
 
 SHADINGS = ("unlit", "flat", "gouraud", "phong")
 
@@ -86,6 +87,13 @@ class Material(Tracked):
         if self.wireframe is not None:
             self.wireframe = _rgb(self.wireframe, "wireframe")
 
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "features":
+            # A technique's value is converted once, here (a dict from Python becomes the typed value a
+            # scene file gives): a draw never converts, and a noise map is made once, not every frame.
+            value = Features(convert_features(value))
+        super().__setattr__(name, value)
+
     @property
     def transparent(self) -> bool:
         return self.alpha < 1.0
@@ -110,6 +118,20 @@ class Material(Tracked):
 
 
 MATERIAL_NAMES = tuple(_TABLE_5_1)
+
+
+class Features(TrackedDict):
+    """``Material.features``: a technique's value set by key is converted like the whole dict."""
+
+    __slots__ = ()
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        if key in OBJECT_SECTIONS:
+            value = convert_features({key: value})[key]
+        super().__setitem__(key, value)
+
+    def update(self, *args, **kwargs) -> None:
+        super().update(convert_features(dict(*args, **kwargs)))
 
 
 def is_material_name(name: str) -> bool:

@@ -31,8 +31,8 @@ def advance() -> None:
 
 
 # What Scene keeps between frames under a revision number: meaningless in another process
-# (another counter), so never pickled or copied.
-_CACHES = ("_collect_cache", "_sorted_items")
+# (another counter), so never pickled or copied. (Renderers keep their own caches themselves.)
+_CACHES = ("_collect_cache",)
 
 
 class Tracked:

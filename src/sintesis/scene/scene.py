@@ -2,7 +2,8 @@
 
 :meth:`Scene.collect` flattens the hierarchy at a time and parameter values
 into draw items (mesh, world matrix, material), which is all a renderer
-needs.
+needs. A scene knows no renderer: :func:`sintesis.render_scene` draws one,
+and in a notebook :mod:`sintesis.notebook` shows it.
 """
 
 from __future__ import annotations
@@ -21,20 +22,14 @@ from .light import Light
 from .material import Material
 from .node import Node
 from .revision import Tracked, current as revision
+from .sections import OBJECT_SECTIONS, SCENE_SECTIONS
 
-# Technique hooks for values that change with time (chapter 12), imported only when a scene uses them.
-# Scene section → "module:function(section, env) -> {name: value}": more names for expressions (keyframes, paths).
-ENV_HOOKS: dict[str, str] = {"animation": "sintesis.animation.timeline:env_values"}
-# Scene section → "module:function(section, env, camera) -> Camera": the camera of a frame (camera paths).
-CAMERA_HOOKS: dict[str, str] = {"animation": "sintesis.animation.timeline:camera_at"}
-# Material feature → "module:function(material, env) -> Material": expression-valued material fields.
-MATERIAL_HOOKS: dict[str, str] = {"animate": "sintesis.animation.shading:material_at"}
-
-
-def _hook(spec: str):
-    import importlib
-    mod, _, name = spec.partition(":")
-    return getattr(importlib.import_module(mod), name)
+# What the techniques' sections add to a frame's values (:class:`~sintesis.scene.sections.Section`):
+# more names for expressions (keyframes, paths), the frame's camera (camera paths), and a material's
+# expression-valued fields (``animate``).
+_ENV = tuple(s for s in SCENE_SECTIONS.values() if s.env is not None)
+_CAMERA = tuple(s for s in SCENE_SECTIONS.values() if s.camera is not None)
+_MATERIAL = {k: s.material for k, s in OBJECT_SECTIONS.items() if s.material is not None}
 
 
 @dataclass
@@ -90,6 +85,7 @@ class Scene(Tracked):
     fit: bool = False  # place the camera so every object is in view
     post: list[Any] = field(default_factory=list)  # post-processing passes (chapter 9)
     output: str = "linear"  # or "srgb"
+    transparency: str = "sorted"  # or "weighted": how transparent objects are composed (chapter 7)
     extras: dict[str, Any] = field(default_factory=dict)  # technique sections: mirrors, shadows, …
     source: Path | None = None
     menu: list[Any] = field(default_factory=list)  # viewer pop-up menu entries of the scene
@@ -102,17 +98,17 @@ class Scene(Tracked):
                 raise SceneError(f"unknown parameter {k!r} (parameters: {', '.join(sorted(self.params)) or 'none'})")
             env[k] = float(v)
         env["time"] = float(time)
-        for key, spec in ENV_HOOKS.items():
-            if key in self.extras:
-                env.update(_hook(spec)(self.extras[key], env))
+        for sec in _ENV:
+            if sec.key in self.extras:
+                env.update(sec.env(self.extras[sec.key], env))
         return env
 
     def camera_at(self, env: Mapping[str, float]) -> Camera:
         """The scene's camera for the values in ``env`` (moved by a camera path, if any)."""
         cam = self.camera
-        for key, spec in CAMERA_HOOKS.items():
-            if key in self.extras:
-                cam = _hook(spec)(self.extras[key], env, cam)
+        for sec in _CAMERA:
+            if sec.key in self.extras:
+                cam = sec.camera(self.extras[sec.key], env, cam)
         return cam
 
     def lights_at(self, env: Mapping[str, float]) -> list[Light]:
@@ -172,9 +168,9 @@ class Scene(Tracked):
             if node.mesh is not None:
                 mat = node.material
                 if mat.features:
-                    for key, spec in MATERIAL_HOOKS.items():
+                    for key, at in _MATERIAL.items():
                         if key in mat.features:
-                            mat = _hook(spec)(mat, env)
+                            mat = at(mat, env)
                             dynamic[0] = True
                 items.append(DrawItem(path, node.mesh, world if world.dtype == np.float32 else
                                       world.astype(np.float32), mat, node, ident))
@@ -201,16 +197,3 @@ class Scene(Tracked):
             pts.append(transform_points(it.model, corners))
         p = np.concatenate(pts)
         return p.min(axis=0), p.max(axis=0)
-
-    # --- notebooks ---------------------------------------------------------
-    def render(self, width: int | None = None, height: int | None = None, time: float = 0.0, **kw) -> np.ndarray:
-        from ..render.renderer import Renderer
-        w, h = width or self.size[0], height or self.size[1]
-        with Renderer(w, h, samples=self.samples) as r:
-            return r.render(self, time=time, **kw)
-
-    def _repr_png_(self) -> bytes:
-        from ..images import png_bytes
-        w, h = self.size
-        k = min(1.0, 640 / max(w, h))
-        return png_bytes(self.render(max(1, int(w * k)), max(1, int(h * k))))

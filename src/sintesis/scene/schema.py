@@ -9,11 +9,9 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, Optional, Union
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, create_model, field_validator
 
-from ..animation.sections import AnimateSection, AnimationSection, ParticleSection  # chapter 12
-from ..passes.sections import (BumpSection, DisplacementSection, EnvironmentSection, LatticeSection,  # ch. 7–8
-                               MirrorSection, ShadowSection, SkyboxSection, SolidTextureSection)
+from .sections import SECTIONS
 
 Number = Union[float, str]  # a number or an expression
 Vec3 = list[float]
@@ -131,7 +129,7 @@ class TextureSection(_Strict):
     mode: Literal["modulate", "replace", "decal"] = "modulate"
 
 
-class ObjectSection(_Strict):
+class _ObjectBase(_Strict):
     name: str = ""
     mesh: Union[str, dict[str, Any], None] = None
     color: Color = [1.0, 1.0, 1.0]
@@ -146,15 +144,9 @@ class ObjectSection(_Strict):
     texture: Union[str, TextureSection, list[Union[str, TextureSection]], None] = None
     texcoords: Optional[Literal["mesh", "planar", "spherical", "cylindrical"]] = None
     transform: list[dict[str, Any]] = []
-    children: list["ObjectSection"] = []
+    children: list["ObjectSection"] = []  # ObjectSection: this class with the technique keys added below
     visible: Union[bool, str] = True
     pickable: bool = True
-    animate: Optional[AnimateSection] = None  # shader animation (chapter 12)
-    environment: Union[bool, str, EnvironmentSection, None] = None  # chapter 8 (passes/sections.py)
-    lattice: Optional[LatticeSection] = None
-    solid_texture: Optional[SolidTextureSection] = None
-    bump: Optional[BumpSection] = None
-    displacement: Optional[DisplacementSection] = None
 
     _c = field_validator("color")(_fixed(3, "color"))
 
@@ -178,17 +170,28 @@ class ObjectSection(_Strict):
         return v
 
 
-# Top-level sections that belong to a technique module rather than the core
-# (e.g. "mirrors", "shadows", "particles"): the loader copies each non-empty
-# one into ``Scene.extras`` unchanged, and that module validates and uses it.
-EXTRA_SECTIONS: tuple[str, ...] = ("animation", "particles", "mirrors", "shadows", "skybox")
+def _section_fields(place: str) -> dict[str, Any]:
+    """One schema field per technique section (:data:`sintesis.scene.sections.SECTIONS`)."""
+    fields = {}
+    for sec in SECTIONS:
+        if sec.place == place:
+            default = sec.default
+            fields[sec.key] = (sec.schema, Field(default=default) if not isinstance(default, list)
+                               else Field(default_factory=list))
+    return fields
 
-# Object keys that belong to technique modules (e.g. "lattice", "bump",
-# "animate"): copied into ``Node.features`` / ``Material.features``.
-OBJECT_FEATURES: tuple[str, ...] = ("animate", "environment", "lattice", "solid_texture", "bump", "displacement")
+
+# Object keys that belong to techniques (``lattice``, ``bump``, ``animate``, …) come from their sections.
+ObjectSection = create_model("ObjectSection", __base__=_ObjectBase, **_section_fields("object"))
+ObjectSection.model_rebuild(_types_namespace={"ObjectSection": ObjectSection})
+
+# Top-level sections that belong to techniques (``mirrors``, ``shadows``, ``particles``, …): the
+# loader converts each non-empty one into ``Scene.extras``.
+EXTRA_SECTIONS: tuple[str, ...] = tuple(sec.key for sec in SECTIONS if sec.place == "scene")
+OBJECT_FEATURES: tuple[str, ...] = tuple(sec.key for sec in SECTIONS if sec.place == "object")
 
 
-class SceneFile(_Strict):
+class _SceneFileBase(_Strict):
     render: RenderSection = RenderSection()
     camera: CameraSection = CameraSection()
     params: dict[str, Any] = {}
@@ -197,8 +200,6 @@ class SceneFile(_Strict):
     materials: dict[str, MaterialSection] = {}
     objects: list[ObjectSection] = []
     menu: list[dict[str, Any]] = []
-    animation: Optional[AnimationSection] = None  # keyframes, paths, camera path (chapter 12)
-    particles: list[ParticleSection] = []  # GPU particle systems (section 12.3)
-    mirrors: list[MirrorSection] = []  # planar reflections (section 7.2)
-    shadows: Optional[ShadowSection] = None  # projective shadows or a shadow map (section 7.3)
-    skybox: Union[str, SkyboxSection, None] = None  # a cube map around the scene (section 8.1)
+
+
+SceneFile = create_model("SceneFile", __base__=_SceneFileBase, **_section_fields("scene"))

@@ -13,22 +13,18 @@ a finished, aliased image.
 
 from __future__ import annotations
 
-import ctypes
 from dataclasses import dataclass
 from typing import Sequence
 
-import moderngl
 import numpy as np
 
 from ...errors import ParameterError
-from ...gl import _glcalls as glc
+from ...gl.context import set_multisample
+from ...gl.resources import MODES
+from ...gl.sampling import set_sampling
 from ...gl.state import gl_state
-from ...gl.target import RenderTarget
-from .core import Pass, fullscreen, image_gl, set_sampling
-
-_MULTISAMPLE = 0x809D
-_SAMPLE_BUFFERS = 0x80A8
-_SAMPLES = 0x80A9
+from ...gl.target import RenderTarget, bound_samples
+from .core import Pass, fullscreen, image_gl
 
 
 @dataclass
@@ -47,11 +43,7 @@ class Fxaa(Pass):
 def query_samples(target: RenderTarget) -> tuple[int, int]:
     """(GL_SAMPLE_BUFFERS, GL_SAMPLES) of ``target``'s framebuffer, as the book checks them."""
     target.use()
-    gl = glc.lib()
-    buffers, samples = ctypes.c_int(0), ctypes.c_int(0)
-    gl.glGetIntegerv(_SAMPLE_BUFFERS, ctypes.byref(buffers))
-    gl.glGetIntegerv(_SAMPLES, ctypes.byref(samples))
-    return buffers.value, samples.value
+    return bound_samples()
 
 
 def line_triangles(segments, width: float = 1.0) -> np.ndarray:
@@ -93,10 +85,10 @@ def draw_triangles(vertices, size: tuple[int, int] = (128, 128), samples: int = 
             target.clear(tuple(background))
             with gl_state(ctx, depth_test=False, depth_write=False, framebuffer=target.fbo):
                 ctx.viewport = (0, 0, w, h)
-                glc.lib().glEnable(_MULTISAMPLE)  # on by default in a core profile; the book enables it
+                set_multisample(True)  # on by default in a core profile; the book enables it
                 prog["size"] = (float(w), float(h))
                 prog["color"] = c
-                vao.render(moderngl.TRIANGLES)
+                vao.render(MODES["triangles"])
             _, got = query_samples(target)
             image = target.read()
         finally:

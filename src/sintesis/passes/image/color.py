@@ -12,7 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import ParameterError
-from .core import Pass, fullscreen, set_sampling
+from ...gl.sampling import set_sampling
+from .core import Pass, fullscreen
 
 GREY_WEIGHTS = {
     "average": (1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0),   # section 9.1.3

@@ -22,7 +22,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...errors import ParameterError
-from .core import WRAP_MODES, Pass, Surface, fullscreen, set_sampling
+from ...gl.sampling import WRAP_MODES, set_sampling
+from .core import Pass, Surface, fullscreen
 from .fusion import point_defines, set_point_params
 
 # Table 9.1 (a) blur: ones divided by 9, as the text says; (b) sharpen; (c) edge detection.

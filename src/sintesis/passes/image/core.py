@@ -1,11 +1,8 @@
-"""What every image pass shares: textures, framebuffers, the full-screen rectangle, chains.
+"""What every image pass shares: textures, framebuffers, the full-screen triangle, wrap rules.
 
 A *pass* is a program, its uniforms and its source texture(s), drawn into a
-framebuffer (:class:`Surface`). :func:`run_chain` runs several passes with
-one upload and one download, ping-ponging between two framebuffers of the
-same size. Images larger than the GL limit are cut into tiles with a halo
-(:func:`process`), so a filter sees the same neighbours as it would on the
-whole image.
+framebuffer (:class:`Surface`); :class:`SurfacePool` holds the framebuffers a
+chain draws into. Running chains and tiles is :mod:`.chain`'s.
 
 Orientation: numpy row 0 is stored as texture row 0 (t = 0) and read back as
 row 0, so inside these passes y runs along the image's rows and nothing is
@@ -18,20 +15,16 @@ import weakref
 from contextlib import contextmanager
 from typing import Iterator, Sequence
 
-import moderngl
 import numpy as np
 
 from ...errors import ImageError, ParameterError
-from ...gl import _glcalls as glc
-from ...gl.context import get_context
+from ...gl.context import Context, Texture, get_context
+from ...gl.fullscreen import Fullscreen
+from ...gl.sampling import WRAP_MODES
 from ...gl.shaders import Program, ShaderLibrary
 from ...gl.state import gl_state
 from ...gl.target import unbind_before_delete
 
-# GL enums moderngl has no name for (mirrored repeat is not in its API).
-_TEXTURE_WRAP_S, _TEXTURE_WRAP_T = 0x2802, 0x2803
-WRAP_MODES = {"clamp": 0x812F, "repeat": 0x2901, "mirror": 0x8370}  # CLAMP_TO_EDGE, REPEAT, MIRRORED_REPEAT
-FILTERS = {"nearest": (moderngl.NEAREST, moderngl.NEAREST), "linear": (moderngl.LINEAR, moderngl.LINEAR)}
 # How a texture with fewer than four channels is seen by the shaders.
 SWIZZLE = {1: "RRR1", 2: "RRRG", 3: "RGB1", 4: "RGBA"}
 GL_DTYPE = {np.dtype(np.uint8): "f1", np.dtype(np.float32): "f4"}
@@ -39,41 +32,30 @@ NP_DTYPE = {"f1": np.uint8, "f2": np.float16, "f4": np.float32}
 
 
 class ImageGL:
-    """Owns, for one context, the image programs, the full-screen rectangle and its vertex arrays."""
+    """Owns, for one context, the image programs and the full-screen triangle's vertex arrays."""
 
-    def __init__(self, ctx: moderngl.Context):
+    def __init__(self, ctx: Context):
         self.ctx = ctx
         self.shaders = ShaderLibrary(ctx)
-        corners = np.array([-1, -1, 1, -1, -1, 1, 1, 1], dtype="f4")
-        self._quad = ctx.buffer(corners.tobytes())
-        self._vaos: dict[int, moderngl.VertexArray] = {}
+        self.triangle = Fullscreen(ctx)
         info = ctx.info
         self.limit = int(min(info["GL_MAX_TEXTURE_SIZE"], *info["GL_MAX_VIEWPORT_DIMS"]))
         self.max_uniform_vectors = int(info.get("GL_MAX_FRAGMENT_UNIFORM_VECTORS", 256))
 
     def program(self, name: str, defines: dict | None = None) -> Program:
-        """``shaders/image/<name>.{vert,frag}.glsl``, compiled once per set of defines."""
+        """``shaders/image/<name>.frag.glsl`` with its own ``.vert.glsl`` or the shared full-screen
+        one, compiled once per set of defines."""
         return self.shaders.get(f"image/{name}", defines)
 
-    def draw_quad(self, program: Program) -> None:
-        key = id(program.gl)
-        vao = self._vaos.get(key)
-        if vao is None:
-            vao = self._vaos[key] = self.ctx.vertex_array(program.gl, [(self._quad, "2f", "in_position")])
-        vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
-
     def release(self) -> None:
-        for v in self._vaos.values():
-            v.release()
-        self._vaos.clear()
-        self._quad.release()
+        self.triangle.release()
         self.shaders.release()
 
 
-_owners: "weakref.WeakKeyDictionary[moderngl.Context, ImageGL]" = weakref.WeakKeyDictionary()
+_owners: "weakref.WeakKeyDictionary[Context, ImageGL]" = weakref.WeakKeyDictionary()
 
 
-def image_gl(ctx: moderngl.Context | None = None) -> ImageGL:
+def image_gl(ctx: Context | None = None) -> ImageGL:
     """The :class:`ImageGL` of ``ctx`` (the shared context by default)."""
     ctx = ctx or get_context()
     owner = _owners.get(ctx)
@@ -84,7 +66,7 @@ def image_gl(ctx: moderngl.Context | None = None) -> ImageGL:
 
 # --------------------------------------------------------------------------- textures
 
-def upload(ctx: moderngl.Context, image: np.ndarray) -> moderngl.Texture:
+def upload(ctx: Context, image: np.ndarray) -> Texture:
     """A texture holding ``image`` (H, W, C) uint8 or float32; fewer than 4 channels are swizzled to RGBA."""
     h, w, c = image.shape
     dtype = GL_DTYPE[image.dtype]
@@ -94,32 +76,10 @@ def upload(ctx: moderngl.Context, image: np.ndarray) -> moderngl.Texture:
     return tex
 
 
-def set_sampling(texture: moderngl.Texture, filter: str = "nearest", wrap: str = "clamp") -> None:
-    """Filter and wrap mode a pass reads ``texture`` with."""
-    if wrap not in WRAP_MODES:
-        raise ParameterError(f"wrap {wrap!r}: expected one of {', '.join(WRAP_MODES)}")
-    texture.filter = FILTERS[filter]
-    texture.use(0)  # glTexParameteri acts on the bound texture; moderngl has no mirrored repeat
-    gl = glc.lib()
-    gl.glTexParameteri(glc.TEXTURE_2D, _TEXTURE_WRAP_S, WRAP_MODES[wrap])
-    gl.glTexParameteri(glc.TEXTURE_2D, _TEXTURE_WRAP_T, WRAP_MODES[wrap])
-
-
-@contextmanager
-def sampling_restored(texture: moderngl.Texture) -> Iterator[None]:
-    """Give a caller's texture back with the filter and wrap it came with."""
-    saved = texture.filter, texture.repeat_x, texture.repeat_y
-    try:
-        yield
-    finally:
-        texture.filter = saved[0]
-        texture.repeat_x, texture.repeat_y = saved[1], saved[2]
-
-
 class Surface:
     """A colour texture and the framebuffer that renders into it (no depth: passes need none)."""
 
-    def __init__(self, ctx: moderngl.Context, size: tuple[int, int], dtype: str = "f1"):
+    def __init__(self, ctx: Context, size: tuple[int, int], dtype: str = "f1"):
         self.ctx, self.size, self.dtype = ctx, (int(size[0]), int(size[1])), dtype
         self.texture = ctx.texture(self.size, 4, dtype=dtype)
         self.fbo = ctx.framebuffer(color_attachments=[self.texture])
@@ -162,7 +122,7 @@ class Surface:
         self.fbo.release()
         self.fbo = None
 
-    def detach(self) -> moderngl.Texture:
+    def detach(self) -> Texture:
         """Release the framebuffer and hand the texture to the caller."""
         self._release_fbo()
         tex, self.texture = self.texture, None
@@ -189,7 +149,7 @@ class SurfacePool:
     framebuffers: ping-pong.
     """
 
-    def __init__(self, ctx: moderngl.Context):
+    def __init__(self, ctx: Context):
         self.ctx = ctx
         self._free: list[Surface] = []
         self._all: list[Surface] = []
@@ -245,60 +205,28 @@ class Pass:
     def output_size(self, size: tuple[int, int]) -> tuple[int, int]:
         return size
 
-    def apply(self, gl: ImageGL, sources: Sequence[moderngl.Texture], out: Surface, pool: SurfacePool) -> None:
+    def apply(self, gl: ImageGL, sources: Sequence[Texture], out: Surface, pool: SurfacePool) -> None:
         raise NotImplementedError
 
     def describe(self) -> str:
         return self.name
 
 
-def fullscreen(gl: ImageGL, program: Program, textures: dict[str, moderngl.Texture], out: Surface,
+def fullscreen(gl: ImageGL, program: Program, textures: dict[str, Texture], out: Surface,
                uniforms: dict | None = None) -> None:
-    """Draw the full-screen rectangle with ``program`` into ``out``, textures bound to units 0, 1, …"""
+    """Draw the full-screen triangle with ``program`` into ``out``, textures bound to units 0, 1, …"""
     for unit, (name, tex) in enumerate(textures.items()):
         tex.use(unit)
         program[name] = unit
     for k, v in (uniforms or {}).items():
         program[k] = v
     with out.drawing():
-        gl.draw_quad(program)
+        gl.triangle.draw(program)
 
 
-def work_dtype(source: moderngl.Texture) -> str:
+def work_dtype(source: Texture) -> str:
     """Framebuffer format for results made from ``source``: RGBA8 for 8-bit sources, RGBA32F otherwise."""
     return "f1" if source.dtype == "f1" else "f4"
-
-
-def run_chain(gl: ImageGL, sources: Sequence[moderngl.Texture], passes: Sequence[Pass],
-              pool: SurfacePool) -> Surface:
-    """Run ``passes`` in order; the first reads ``sources``, each later one the previous result.
-
-    Intermediate results are kept in the sources' format (RGBA8 for uint8),
-    so a chain gives the same pixels as the effects applied one by one.
-    Returns the surface holding the result, still owned by ``pool``.
-    """
-    if not passes:
-        raise ParameterError("an image chain needs at least one effect")
-    from .fusion import fuse
-    passes = fuse(passes)  # per-pixel effects merged with their neighbours: fewer passes, the same pixels
-    dtype = work_dtype(sources[0])
-    size = (sources[0].width, sources[0].height)
-    current: Surface | None = None
-    inputs = list(sources)
-    for p in passes:
-        if len(inputs) < p.inputs:
-            raise ParameterError(f"effect {p.describe()} needs {p.inputs} images")
-        size = p.output_size(size)
-        if max(size) > gl.limit:
-            raise ParameterError(f"effect {p.describe()}: result {size[0]}x{size[1]} exceeds this GL's "
-                                 f"limit of {gl.limit} pixels a side")
-        out = pool.take(size, dtype)
-        p.apply(gl, inputs[:p.inputs], out, pool)
-        if current is not None:
-            pool.give(current)
-        current = out
-        inputs = [out.texture]
-    return current
 
 
 # --------------------------------------------------------------------------- tiles
@@ -318,73 +246,6 @@ def wrap_indices(start: int, stop: int, n: int, wrap: str) -> np.ndarray:
         m = np.mod(i, 2 * n)
         return np.where(m < n, m, 2 * n - 1 - m)
     raise ParameterError(f"wrap {wrap!r}: expected one of {', '.join(WRAP_MODES)}")
-
-
-def process(images: Sequence[np.ndarray], passes: Sequence[Pass], tile: int | None = None,
-            gl: ImageGL | None = None) -> np.ndarray:
-    """Run ``passes`` on numpy images: one upload, one download, tiles if they do not fit.
-
-    ``tile`` forces a smaller tile side than the GL limit (tests use it).
-    """
-    gl = gl or image_gl()
-    h, w = images[0].shape[:2]
-    limit = min(gl.limit, tile) if tile else gl.limit
-    components = max(i.shape[2] for i in images)
-    if w <= limit and h <= limit:
-        return _run_whole(gl, images, passes, components)
-    blocked = [p for p in passes if p.halo is None]
-    if blocked:
-        raise ParameterError(f"image {w}x{h} exceeds the texture limit of {limit} pixels a side, and "
-                             f"{blocked[0].describe()} cannot be processed in tiles")
-    if len(passes) > 1:
-        # Each effect meets the image's true border only if it runs on the whole intermediate image.
-        out = process(images, passes[:1], tile, gl)
-        for p in passes[1:]:
-            out = process([out], [p], tile, gl)
-        return out
-    return _run_tiled(gl, images, passes[0], limit, components)
-
-
-def _run_whole(gl: ImageGL, images: Sequence[np.ndarray], passes: Sequence[Pass], components: int) -> np.ndarray:
-    textures = [upload(gl.ctx, im) for im in images]
-    try:
-        with SurfacePool(gl.ctx) as pool:
-            result = run_chain(gl, textures, passes, pool)
-            return result.read(components)
-    finally:
-        for t in textures:
-            t.release()
-
-
-def _run_tiled(gl: ImageGL, images: Sequence[np.ndarray], p: Pass, limit: int, components: int) -> np.ndarray:
-    h, w = images[0].shape[:2]
-    halo = int(p.halo or 0)
-    step = limit - 2 * halo
-    if step < 1:
-        raise ParameterError(f"{p.describe()} reads {halo} pixels around each pixel: "
-                             f"too many for tiles of {limit} pixels")
-    out = np.empty((h, w, components), dtype=images[0].dtype)
-    for y0 in range(0, h, step):
-        y1 = min(h, y0 + step)
-        rows = wrap_indices(y0 - halo, y1 + halo, h, p.wrap)
-        for x0 in range(0, w, step):
-            x1 = min(w, x0 + step)
-            cols = wrap_indices(x0 - halo, x1 + halo, w, p.wrap)
-            pieces = [np.ascontiguousarray(im[rows][:, cols]) for im in images]
-            res = _run_whole(gl, pieces, [p], components)
-            out[y0:y1, x0:x1] = res[halo:halo + (y1 - y0), halo:halo + (x1 - x0)]
-    return out
-
-
-def texture_chain(texture: moderngl.Texture, passes: Sequence[Pass], gl: ImageGL | None = None) -> moderngl.Texture:
-    """Run ``passes`` on a GL texture (a rendered frame); return a new texture the caller releases."""
-    gl = gl or image_gl()
-    if texture.samples:
-        raise ParameterError("post-processing needs a resolved texture, got a multisampled one "
-                             "(use RenderTarget.texture())")
-    with sampling_restored(texture), SurfacePool(gl.ctx) as pool:
-        result = pool.keep(run_chain(gl, [texture], passes, pool))
-    return result.detach()
 
 
 def check_same_size(a: np.ndarray, b: np.ndarray, what: str = "the two images") -> None:

@@ -23,7 +23,8 @@ from typing import Sequence
 
 import numpy as np
 
-from .core import Pass, fullscreen, set_sampling
+from ...gl.sampling import set_sampling
+from .core import Pass, fullscreen
 
 
 def point_step(p: Pass) -> tuple[str, tuple[float, float, float, float]] | None:

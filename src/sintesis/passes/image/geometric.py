@@ -1,7 +1,7 @@
 """Geometric image transforms (section 9.4) and the swirl of Figure 9.1.
 
-- flips and scaling move the corners of a textured rectangle in the vertex
-  shader (Exercise 9.4); a scaled image is drawn into a framebuffer of
+- flips and scaling move the corners of the textured full-screen triangle in
+  the vertex shader (Exercise 9.4); a scaled image is drawn into a framebuffer of
   ``round(factor · size)``, keeping the aspect ratio, with linear filtering;
 - warping draws a grid mesh whose vertices are displaced while their texture
   coordinates stay put (Figure 9.5);
@@ -26,11 +26,13 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-import moderngl
 import numpy as np
 
 from ...errors import ParameterError
-from .core import Pass, fullscreen, set_sampling
+from ...gl.context import Context
+from ...gl.resources import MODES
+from ...gl.sampling import set_sampling
+from .core import Pass, fullscreen
 
 MAX_GRID = 1024
 DEFAULT_GRID = (16, 16)
@@ -95,7 +97,7 @@ class Scale(Pass):
         return scaled_size(size, self.factor)
 
     def apply(self, gl, sources, out, pool):
-        # The rectangle fills a framebuffer of the scaled size: the scale is in the viewport.
+        # The full-screen triangle fills a framebuffer of the scaled size: the scale is in the viewport.
         prog = gl.program("transform")
         set_sampling(sources[0], "linear")
         fullscreen(gl, prog, {"image": sources[0]}, out, {"transform": np.eye(3)})
@@ -301,7 +303,7 @@ def displacement_from_pairs(pairs: np.ndarray, grid: tuple[int, int], size: tupl
 class _GridMesh:
     """A vertex and index buffer for one draw of a grid mesh; released after the draw."""
 
-    def __init__(self, ctx: moderngl.Context, program, arrays: dict[str, np.ndarray], grid: tuple[int, int]):
+    def __init__(self, ctx: Context, program, arrays: dict[str, np.ndarray], grid: tuple[int, int]):
         data = np.concatenate([a.reshape(-1, 2) for a in arrays.values()], axis=1).astype("f4")
         self.vbo = ctx.buffer(np.ascontiguousarray(data).tobytes())
         self.ibo = ctx.buffer(grid_indices(grid).tobytes())
@@ -309,7 +311,7 @@ class _GridMesh:
         self.vao = ctx.vertex_array(program.gl, [(self.vbo, layout, *arrays)], self.ibo, index_element_size=4)
 
     def render(self) -> None:
-        self.vao.render(moderngl.TRIANGLES)
+        self.vao.render(MODES["triangles"])
 
     def release(self) -> None:
         self.vao.release()

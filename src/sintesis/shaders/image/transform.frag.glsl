@@ -1,4 +1,4 @@
-// The textured rectangle of section 9.4: the colour is the texture's.
+// The textured full-screen shape of section 9.4: the colour is the texture's.
 
 #include "common.glsl"
 

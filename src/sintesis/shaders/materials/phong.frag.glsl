@@ -27,6 +27,9 @@ in float v_handedness;
 #ifdef OIT_PASS
 #include "passes/oit_output.glsl"
 #endif
+#if defined(ANIMATE_WOBBLE) || defined(ANIMATE_NOISE3D) || defined(ANIMATE_DISPLACE)
+#include "materials/features/animate_fragment.glsl"
+#endif
 
 in vec3 v_normal;
 in vec3 v_position;
@@ -51,19 +54,30 @@ void main() {
 #ifdef INSTANCE_MATERIAL
     material = Material(v_ka, v_kd, v_ks.rgb, v_ks.a);
 #endif
+    vec2 uv = UV;
+#ifdef ANIMATE_WOBBLE
+    uv = animate_wobble_uv(uv);  // section 12.1: the image on the surface ripples
+#endif
 #ifdef LATTICE
-    lattice_discard(UV);  // Listing 8.3
+    lattice_discard(uv);  // Listing 8.3
 #endif
     vec3 N = normalize(v_normal);
 #ifdef DISPLACEMENT
     N = displaced_normal(v_position, N);
 #endif
     if (double_sided && !gl_FrontFacing) N = -N;  // light the back of an open surface
+#ifdef ANIMATE_DISPLACE
+    N = animate_displaced_normal(N);
+#endif
 #ifdef BUMP
-    N = bump_normal(N, v_tangent, v_handedness, UV);
+    N = bump_normal(N, v_tangent, v_handedness, uv);
 #endif
     vec3 V = view_vector(v_position);
-    vec3 kd = (use_vertex_color ? VERTEX_COLOR_RGB : material.kd) * texture_color(UV);
+    vec3 kd = use_vertex_color ? VERTEX_COLOR_RGB : material.kd;
+#ifdef ANIMATE_NOISE3D
+    kd *= animate_noise3d_color();  // a moving 3D texture (section 12.1)
+#endif
+    kd *= texture_color(uv);
 #ifdef SOLID_TEXTURE
     kd *= solid_color(v_object);
 #endif

@@ -8,6 +8,9 @@
 #ifdef DISPLACEMENT
 #include "materials/features/displacement.glsl"
 #endif
+#if defined(ANIMATE_DISPLACE) || defined(ANIMATE_NOISE3D)
+#include "materials/features/animate_vertex.glsl"
+#endif
 
 in vec3 in_position;
 in vec3 in_normal;
@@ -43,6 +46,14 @@ void main() {
     vec3 p = in_position;
 #ifdef DISPLACEMENT
     p = displace(p, in_normal, in_texcoord);  // section 8.5: along the normal, by the map
+#endif
+#ifdef ANIMATE_DISPLACE
+    p = animate_displace(p, in_normal, in_texcoord);  // Listing 12.1: along the normal, by moving noise
+    v_base = (view * MODEL * vec4(in_position, 1.0)).xyz;
+    v_noise_uv = in_texcoord;
+#endif
+#ifdef ANIMATE_NOISE3D
+    v_anim_object = in_position;
 #endif
     vec4 W = MODEL * vec4(p, 1.0);
     apply_clip_plane(W);

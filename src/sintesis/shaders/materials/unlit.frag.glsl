@@ -10,16 +10,27 @@ in vec3 v_object;
 #ifdef OIT_PASS
 #include "passes/oit_output.glsl"
 #endif
+#if defined(ANIMATE_WOBBLE) || defined(ANIMATE_NOISE3D) || defined(ANIMATE_DISPLACE)
+#include "materials/features/animate_fragment.glsl"
+#endif
 
 in vec4 v_color;
 #include "common/texcoord_in.glsl"
 out vec4 frag_color;
 
 void main() {
-#ifdef LATTICE
-    lattice_discard(UV);  // Listing 8.3
+    vec2 uv = UV;
+#ifdef ANIMATE_WOBBLE
+    uv = animate_wobble_uv(uv);  // section 12.1: the image on the surface ripples
 #endif
-    vec3 c = v_color.rgb * texture_color(UV);
+#ifdef LATTICE
+    lattice_discard(uv);  // Listing 8.3
+#endif
+    vec3 c = v_color.rgb;
+#ifdef ANIMATE_NOISE3D
+    c *= animate_noise3d_color();  // a moving 3D texture (section 12.1)
+#endif
+    c *= texture_color(uv);
 #ifdef SOLID_TEXTURE
     c *= solid_color(v_object);
 #endif

@@ -6,10 +6,16 @@
 
 #include "common/instancing.glsl"
 #include "passes/clip_plane.glsl"
+#if defined(ANIMATE_DISPLACE) || defined(ANIMATE_NOISE3D)
+#include "materials/features/animate_vertex.glsl"
+#endif
 
 in vec3 in_position;
 in vec4 in_color;
 in vec2 in_texcoord;
+#ifdef ANIMATE_DISPLACE
+in vec3 in_normal;
+#endif
 
 uniform mat4 view;
 uniform mat4 projection;
@@ -33,7 +39,16 @@ void main() {
 #ifdef SOLID_TEXTURE
     v_object = in_position;
 #endif
-    vec4 W = MODEL * vec4(in_position, 1.0);
+    vec3 p = in_position;
+#ifdef ANIMATE_DISPLACE
+    p = animate_displace(p, in_normal, in_texcoord);  // Listing 12.1
+    v_base = (view * MODEL * vec4(in_position, 1.0)).xyz;
+    v_noise_uv = in_texcoord;
+#endif
+#ifdef ANIMATE_NOISE3D
+    v_anim_object = in_position;
+#endif
+    vec4 W = MODEL * vec4(p, 1.0);
     apply_clip_plane(W);
     gl_Position = projection * view * W;
 }

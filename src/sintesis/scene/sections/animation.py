@@ -6,7 +6,7 @@
 - ``animate = { … }`` on an object: values that change with time (``alpha``,
   ``color``, ``kd``, ``ka``, ``ks``, ``shininess`` as expressions) and the
   shader animations of section 12.1 (``displace_noise``, ``wobble``,
-  ``noise3d``), see :mod:`sintesis.animation.shading`.
+  ``noise3d``), drawn by :mod:`sintesis.passes.animate`.
 - ``[[particles]]``: GPU particle systems (section 12.3), see
   :mod:`sintesis.animation.particles`.
 
@@ -18,10 +18,11 @@ from __future__ import annotations
 import re
 from typing import Any, Literal, Optional, Union
 
-from ..limits import limit
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from ..errors import SintesisError
+from ...errors import SintesisError
+from ...limits import limit
+from .section import Section
 
 Number = Union[float, str]  # a number or an expression
 MAX_PARTICLES = 10_000_000
@@ -59,7 +60,7 @@ class TrackSection(_Strict):
 
     @model_validator(mode="after")
     def _track(self):
-        from .keyframes import Track
+        from ...animation.keyframes import Track
         try:
             Track.from_keys(self.keys, self.interpolation, self.extrapolate, self.name)
         except SintesisError as exc:
@@ -67,7 +68,7 @@ class TrackSection(_Strict):
         return self
 
     def build(self):
-        from .keyframes import Track
+        from ...animation.keyframes import Track
         return Track.from_keys(self.keys, self.interpolation, self.extrapolate, self.name)
 
 
@@ -91,7 +92,7 @@ class PathSection(_Strict):
         return self
 
     def build(self):
-        from .paths import MotionPath
+        from ...animation.paths import MotionPath
         return MotionPath(self.points, self.curve, self.closed, self.duration, self.start, self.extrapolate,
                           self.name)
 
@@ -298,7 +299,7 @@ class ParticleSection(_Strict):
 
     @model_validator(mode="after")
     def _check(self):
-        from .particles import check_distribution
+        from ...animation.distributions import check_distribution
         try:
             check_distribution(self.birth, "birth")
             check_distribution(self.lifetime, "lifetime")
@@ -314,4 +315,58 @@ class ParticleSection(_Strict):
         return self
 
 
-__all__ = ["AnimationSection", "AnimateSection", "ParticleSection", "MAX_PARTICLES"]
+# --- values of an animated material at a time (plain data) ----------------------------------
+
+def _rgb(v, env) -> tuple[float, float, float]:
+    from ..expressions import value
+    return tuple(max(0.0, value(x, env)) for x in v)
+
+
+def convert_animate(v: Any, resolve=None) -> "AnimateSection":
+    """An ``animate`` table (or a dict from Python) as the validated section."""
+    if isinstance(v, AnimateSection):
+        return v
+    from .realism import _validated
+    return _validated(AnimateSection, v, "animate")
+
+
+def material_at(material, env):
+    """``material`` with its ``animate`` expression-valued fields evaluated in ``env``."""
+    from ..expressions import value
+    anim = material.features.get("animate")
+    changes: dict[str, Any] = {}
+    if anim is not None:
+        if anim.alpha is not None:
+            changes["alpha"] = min(1.0, max(0.0, value(anim.alpha, env)))
+        for k in ("ka", "kd", "ks"):
+            if getattr(anim, k) is not None:
+                changes[k] = _rgb(getattr(anim, k), env)
+        if anim.color is not None:
+            c = _rgb(anim.color, env)
+            changes["color"] = c
+            changes.setdefault("kd", c)
+        if anim.shininess is not None:
+            changes["shininess"] = min(1e4, max(0.0, value(anim.shininess, env)))
+    return material.with_(**changes) if changes else material
+
+
+def _env_values(section, env):
+    from ...animation.timeline import env_values
+    return env_values(section, env)
+
+
+def _camera_at(section, env, camera):
+    from ...animation.timeline import camera_at
+    return camera_at(section, env, camera)
+
+
+# --- the sections -------------------------------------------------------------------------
+
+ANIMATION = Section("animation", "scene", Optional[AnimationSection], env=_env_values, camera=_camera_at,
+                    doc="keyframes, paths, camera path (chapter 12)")
+PARTICLES = Section("particles", "scene", list[ParticleSection], default=[],
+                    doc="GPU particle systems (section 12.3)")
+ANIMATE = Section("animate", "object", Optional[AnimateSection], convert=convert_animate, material=material_at,
+                  doc="shader animation (section 12.1)")
+
+__all__ = ["AnimationSection", "AnimateSection", "ParticleSection", "MAX_PARTICLES", "material_at"]

@@ -9,8 +9,6 @@ Scene sections (``Scene.extras``):
   ``casters``, ``color``, ``alpha``, ``polygon_offset``, ``stencil``) or
   ``"map"`` (shadow mapping: ``light``, ``size``, ``pcf``, ``bias``).
 - ``[skybox]``: ``map = "cubemap/"`` (a folder of six faces, Listing 8.2).
-- ``[render] transparency = "sorted" | "weighted"`` (weighted blended
-  order-independent transparency) is copied to ``extras["transparency"]``.
 
 Object keys (``Material.features``):
 
@@ -30,16 +28,15 @@ below (or the same tables as dicts) in ``extras`` / ``features``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, Callable, Literal, Optional, Union
+from typing import Any, Literal, Optional, Union
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from ..errors import ImageError, ParameterError, SceneError
+from ...errors import ImageError, ParameterError, SceneError
+from .section import Resolve, Section, cwd_resolve as _cwd_resolve
 
 Color = list[float]
-Resolve = Callable[[str], Path]
 
 
 class _Strict(BaseModel):
@@ -245,10 +242,6 @@ class Displacement:
 
 # --- converting (and loading files) --------------------------------------------------------------
 
-def _cwd_resolve(ref: str) -> Path:
-    return Path(ref).expanduser().resolve()
-
-
 def _validated(model: type[BaseModel], value: Any, what: str) -> BaseModel:
     if isinstance(value, model):
         return value
@@ -265,7 +258,7 @@ def _validated(model: type[BaseModel], value: Any, what: str) -> BaseModel:
 
 
 def _cube(ref: Any, resolve: Resolve, what: str):
-    from ..textures.cubemap import CubeMap, load_cubemap
+    from ...textures.cubemap import CubeMap, load_cubemap
     if isinstance(ref, CubeMap):
         return ref
     try:
@@ -275,7 +268,7 @@ def _cube(ref: Any, resolve: Resolve, what: str):
 
 
 def _image_texture(ref: Any, resolve: Resolve, what: str):
-    from ..textures.texture import Texture2D, load_texture
+    from ...textures.texture import Texture2D, load_texture
     if isinstance(ref, Texture2D):
         return ref
     if isinstance(ref, np.ndarray):
@@ -315,7 +308,7 @@ def shadows(value: Any, resolve: Resolve = _cwd_resolve) -> Shadows:
 def skybox(value: Any, resolve: Resolve = _cwd_resolve) -> Skybox:
     if isinstance(value, Skybox):
         return value
-    from ..textures.cubemap import CubeMap
+    from ...textures.cubemap import CubeMap
     if isinstance(value, CubeMap):
         return Skybox(value)
     s = _validated(SkyboxSection, value, "skybox")
@@ -325,7 +318,7 @@ def skybox(value: Any, resolve: Resolve = _cwd_resolve) -> Skybox:
 def environment(value: Any, resolve: Resolve = _cwd_resolve) -> Environment:
     if isinstance(value, Environment):
         return value
-    from ..textures.cubemap import CubeMap
+    from ...textures.cubemap import CubeMap
     if value is True:
         return Environment()
     if value is False or value is None:
@@ -354,7 +347,7 @@ def solid_texture(value: Any, resolve: Resolve = _cwd_resolve) -> SolidTexture:
 def bump(value: Any, resolve: Resolve = _cwd_resolve) -> Bump:
     if isinstance(value, Bump):
         return value
-    from ..textures import Texture2D, noise_normal_map, noise_texture2d
+    from ...textures import Texture2D, noise_normal_map, noise_texture2d
     s = _validated(BumpSection, value, "bump")
     tex = None
     if s.map and s.kind != "normal_map":
@@ -375,7 +368,7 @@ def bump(value: Any, resolve: Resolve = _cwd_resolve) -> Bump:
 def displacement(value: Any, resolve: Resolve = _cwd_resolve) -> Displacement:
     if isinstance(value, Displacement):
         return value
-    from ..textures import Texture2D, noise_texture2d
+    from ...textures import Texture2D, noise_texture2d
     s = _validated(DisplacementSection, value, "displacement")
     if s.map == "noise":
         tex = Texture2D(noise_texture2d(s.size, seed=s.seed, scale=s.scale, octaves=3, tileable=True),
@@ -385,60 +378,82 @@ def displacement(value: Any, resolve: Resolve = _cwd_resolve) -> Displacement:
     return Displacement(tex, s.amount, tuple(s.repeat))
 
 
-#: Object feature → converter, called by the scene loader (files resolved against the scene's folder).
-FEATURES: dict[str, Callable[[Any, Resolve], Any]] = {
-    "environment": environment, "lattice": lattice, "solid_texture": solid_texture, "bump": bump,
-    "displacement": displacement,
-}
-#: Scene section → converter.
-SECTIONS: dict[str, Callable[[Any, Resolve], Any]] = {"mirrors": mirrors, "shadows": shadows, "skybox": skybox}
-#: Object features that need per-vertex tangents (the loader adds them with Mesh.with_tangents).
-NEEDS_TANGENTS = ("bump",)
-
-
-def check_scene(scene) -> None:
-    """Checks that need the whole scene: mirrors and receivers are named objects and are planar."""
-    from .planes import object_plane
-    ex = scene.extras
+def _named_meshes(scene) -> dict:
     named = {}
     for path, node in scene.walk():
         if node.mesh is not None:
             named.setdefault(node.name, node)
             named.setdefault(path, node)
+    return named
 
-    def find(name: str, what: str):
-        if name not in named:
-            known = ", ".join(sorted(n for n in named if n)) or "none"
-            raise SceneError(f"{what}: no object named {name!r} (objects: {known})")
-        return named[name]
 
-    for i, m in enumerate(ex.get("mirrors", [])):
-        node = find(m.object, f"mirrors[{i}].object")
+def _find(named: dict, name: str, what: str):
+    if name not in named:
+        known = ", ".join(sorted(n for n in named if n)) or "none"
+        raise SceneError(f"{what}: no object named {name!r} (objects: {known})")
+    return named[name]
+
+
+def check_mirrors(scene) -> None:
+    """Each mirror names an object, and that object is planar."""
+    from ...geometry.planes import object_plane
+    named = _named_meshes(scene)
+    for i, m in enumerate(scene.extras.get("mirrors", [])):
+        node = _find(named, m.object, f"mirrors[{i}].object")
         try:
             object_plane(node.mesh, m.object, m.tolerance, "mirror")
         except SceneError as exc:
             raise SceneError(f"mirrors[{i}]: {exc}") from None
-    sh = ex.get("shadows")
-    if sh is not None:
-        if sh.method == "planar":
-            node = find(sh.receiver, "shadows.receiver")
-            if sh.plane is None:  # the shadows are projected onto the receiver's own plane: it must be flat
-                try:
-                    object_plane(node.mesh, sh.receiver, sh.tolerance, "shadow receiver")
-                except SceneError as exc:
-                    raise SceneError(f"shadows.receiver: {exc}") from None
-        for c in sh.casters or []:
-            find(c, "shadows.casters")
-        if isinstance(sh.light, int) and not 0 <= sh.light < max(1, len(scene.lights)):
-            raise SceneError(f"shadows.light: light {sh.light} does not exist (the scene has {len(scene.lights)})")
-        if isinstance(sh.light, str) and sh.light not in [l.name for l in scene.lights]:
-            raise SceneError(f"shadows.light: no light named {sh.light!r}")
-        if not scene.lights:
-            raise SceneError("shadows: the scene has no light to cast them")
+
+
+def check_shadows(scene) -> None:
+    """The receiver and casters exist (a planar receiver is flat) and the light does."""
+    from ...geometry.planes import object_plane
+    sh = scene.extras.get("shadows")
+    if sh is None:
+        return
+    named = _named_meshes(scene)
+    if sh.method == "planar":
+        node = _find(named, sh.receiver, "shadows.receiver")
+        if sh.plane is None:  # the shadows are projected onto the receiver's own plane: it must be flat
+            try:
+                object_plane(node.mesh, sh.receiver, sh.tolerance, "shadow receiver")
+            except SceneError as exc:
+                raise SceneError(f"shadows.receiver: {exc}") from None
+    for c in sh.casters or []:
+        _find(named, c, "shadows.casters")
+    if isinstance(sh.light, int) and not 0 <= sh.light < max(1, len(scene.lights)):
+        raise SceneError(f"shadows.light: light {sh.light} does not exist (the scene has {len(scene.lights)})")
+    if isinstance(sh.light, str) and sh.light not in [l.name for l in scene.lights]:
+        raise SceneError(f"shadows.light: no light named {sh.light!r}")
+    if not scene.lights:
+        raise SceneError("shadows: the scene has no light to cast them")
+
+
+def check_environment(scene) -> None:
+    """``environment = true`` needs the scene's skybox."""
     env_needed = any(isinstance(n.material.features.get("environment"), Environment)
                      and n.material.features["environment"].cube is None for _, n in scene.walk())
-    if env_needed and "skybox" not in ex:
+    if env_needed and "skybox" not in scene.extras:
         raise SceneError("environment = true needs a [skybox] map (or give environment its own map)")
+
+
+# --- the sections, as the scene file and the techniques know them ------------------------------
+
+SKYBOX = Section("skybox", "scene", Union[str, SkyboxSection, None], convert=skybox,
+                 doc="a cube map around the scene (section 8.1)")
+SHADOWS = Section("shadows", "scene", Optional[ShadowSection], convert=shadows, check=check_shadows,
+                  doc="projective shadows or a shadow map (section 7.3)")
+MIRRORS = Section("mirrors", "scene", list[MirrorSection], default=[], convert=mirrors, check=check_mirrors,
+                  doc="planar reflections (section 7.2)")
+ENVIRONMENT = Section("environment", "object", Union[bool, str, EnvironmentSection, None], convert=environment,
+                      check=check_environment, doc="a reflective surface (Listing 8.1)")
+LATTICE = Section("lattice", "object", Optional[LatticeSection], convert=lattice, doc="Listing 8.3")
+SOLID_TEXTURE = Section("solid_texture", "object", Optional[SolidTextureSection], convert=solid_texture,
+                        doc="Listing 8.4")
+BUMP = Section("bump", "object", Optional[BumpSection], convert=bump, needs_tangents=True, doc="section 8.4")
+DISPLACEMENT = Section("displacement", "object", Optional[DisplacementSection], convert=displacement,
+                       doc="section 8.5")
 
 
 def resolve_light(scene_lights: list, which: int | str):

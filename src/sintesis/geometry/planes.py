@@ -57,22 +57,6 @@ def world_plane(point: np.ndarray, normal: np.ndarray, model: np.ndarray) -> tup
     return p, n / np.linalg.norm(n)
 
 
-class _Planes(dict):
-    """object-space planes by (mesh id, tolerance), kept in a renderer's resources."""
-
-    def release(self) -> None:
-        self.clear()
-
-
-def item_plane(renderer, item, tolerance: float, what: str) -> tuple[np.ndarray, np.ndarray]:
-    """A draw item's world-space (point, unit normal); the object-space plane is fitted once per mesh."""
-    planes = renderer.resources.setdefault("planes", _Planes())
-    key = (id(item.mesh), tolerance)
-    if key not in planes or planes[key][0] is not item.mesh:
-        planes[key] = (item.mesh, object_plane(item.mesh, item.name, tolerance, what))
-    return world_plane(*planes[key][1], item.model)
-
-
 def plane_equation(point: np.ndarray, normal: np.ndarray) -> np.ndarray:
     """(a, b, c, d) with a·x + b·y + c·z + d = 0."""
     n = np.asarray(normal, dtype=np.float64)

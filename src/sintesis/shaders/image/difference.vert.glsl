@@ -1,2 +1,0 @@
-// The shared full-screen rectangle.
-#include "fullscreen.vert.glsl"
