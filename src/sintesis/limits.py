@@ -20,6 +20,7 @@ DEPTH                64                           nesting depth of ``children``
 FRAMES               10,000,000                   frames of one animation render
 PARTICLES            10,000,000                   particles of one system
 TEXTURE3D_SIZE       512                          side of a generated 3D noise texture
+GLSL_BYTES           1 MiB                        size of one GLSL file (a reader's or an include)
 ===================  ===========================  ==============================================
 
 The GL driver's own limits (``GL_MAX_TEXTURE_SIZE``, ``GL_MAX_3D_TEXTURE_SIZE``,
@@ -42,6 +43,7 @@ DEFAULTS = {
     "FRAMES": 10_000_000,
     "PARTICLES": 10_000_000,
     "TEXTURE3D_SIZE": 512,
+    "GLSL_BYTES": 1 << 20,
 }
 
 

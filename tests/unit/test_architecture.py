@@ -22,7 +22,7 @@ LAYERS = {  # module name prefix → layer; the longest prefix wins
     "sintesis.errors": FOUNDATION, "sintesis.limits": FOUNDATION, "sintesis._atomic": FOUNDATION,
     "sintesis.images": FOUNDATION,
     "sintesis.transforms": DATA, "sintesis.scene": DATA, "sintesis.geometry": DATA, "sintesis.curves": DATA,
-    "sintesis.textures": DATA, "sintesis.animation": DATA,
+    "sintesis.textures": DATA, "sintesis.animation": DATA, "sintesis.glsl": DATA,
     "sintesis.gl": GL,
     "sintesis.render": RENDERING, "sintesis.passes": RENDERING, "sintesis.imaging": RENDERING,
     "sintesis.cli": TOP, "sintesis.commands": TOP, "sintesis.app": TOP, "sintesis.notebook": TOP,

@@ -1,0 +1,146 @@
+"""GLSL source text: ``#include``, ``#define`` injection, the line map, declarations (no GL).
+
+The preprocessor numbers every file it reads and emits ``#line L F`` so the
+driver's messages (``0:12(3): error …`` on Mesa, ``0(12) : error …`` on NVIDIA)
+can be mapped back to the original file and line (:func:`map_log`). It puts
+``#version 330 core`` first (a file may omit it) and the defines right after.
+Includes resolve beside the including file, then in sintesis's own shader
+folder (``common/phong.glsl``, ``common/noise.glsl``, …), never outside the
+folders it is given; a file over ``GLSL_BYTES`` or an include cycle is one
+error line. :func:`declarations` reads a stage's uniforms and inputs from the
+assembled text, so a scene's values for a reader's program are checked
+against what the program declares before anything is compiled.
+
+:mod:`sintesis.gl.shaders` compiles what this module assembles.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Mapping
+
+from .errors import ShaderError
+from .limits import limit
+
+SHADER_DIR = Path(__file__).resolve().parent / "shaders"
+VERSION = "#version 330 core"
+_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+_VERSION = re.compile(r"^\s*#\s*version\b")
+MAX_INCLUDE_DEPTH = 16
+
+
+@dataclass
+class Source:
+    """Assembled GLSL text and the files its ``#line`` numbers refer to."""
+
+    text: str
+    files: list[Path] = field(default_factory=list)
+
+    def name(self, index: int) -> str:
+        if 0 <= index < len(self.files):
+            f = self.files[index]
+            try:
+                return str(f.relative_to(SHADER_DIR))
+            except ValueError:
+                return str(f)
+        return f"<string {index}>"
+
+
+def _resolve(name: str, including: Path | None, search: Iterable[Path]) -> Path:
+    candidates = []
+    if including is not None:
+        candidates.append(including.parent / name)
+    candidates += [Path(d) / name for d in search]
+    for c in candidates:
+        c = c.resolve()
+        allowed = [Path(d).resolve() for d in search]
+        if c.is_file() and any(c.is_relative_to(a) for a in allowed):
+            return c
+    where = f"{including}: " if including else ""
+    raise ShaderError(f"{where}#include \"{name}\": no such shader file (searched {', '.join(str(s) for s in search)})")
+
+
+def preprocess(path: Path, defines: Mapping[str, object] | None = None,
+               search: Iterable[Path] = (SHADER_DIR,)) -> Source:
+    """Assemble ``path`` with its includes; defines go right after ``#version``."""
+    search = [Path(s) for s in search]
+    src = Source("", [])
+    out: list[str] = [VERSION]
+    for k, v in (defines or {}).items():
+        if not re.fullmatch(r"[A-Za-z_]\w*", str(k)):
+            raise ShaderError(f"{path}: bad #define name {k!r}")
+        out.append(f"#define {k} {'' if v is True else v}".rstrip())
+    seen_stack: list[Path] = []
+
+    def emit(p: Path, depth: int) -> None:
+        if depth > MAX_INCLUDE_DEPTH or p in seen_stack:
+            raise ShaderError(f"{p}: #include cycle or nesting deeper than {MAX_INCLUDE_DEPTH}")
+        if p not in src.files:
+            src.files.append(p)
+        idx = src.files.index(p)
+        seen_stack.append(p)
+        try:
+            if p.stat().st_size > limit("GLSL_BYTES"):
+                raise ShaderError(f"{p}: GLSL file larger than {limit('GLSL_BYTES')} bytes (SINTESIS_MAX_GLSL_BYTES)")
+            lines = p.read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ShaderError(f"{p}: cannot read shader file ({exc.__class__.__name__})") from None
+        out.append(f"#line 1 {idx}")
+        for n, line in enumerate(lines, start=1):
+            if _VERSION.match(line):
+                out.append("")  # the version comes first, once, from us
+                continue
+            m = _INCLUDE.match(line)
+            if m:
+                emit(_resolve(m.group(1), p, search), depth + 1)
+                out.append(f"#line {n + 1} {idx}")
+                continue
+            out.append(line)
+        seen_stack.pop()
+
+    emit(Path(path).resolve(), 0)
+    src.text = "\n".join(out) + "\n"
+    return src
+
+
+_MESSAGE = [re.compile(r"(?P<file>\d+):(?P<line>\d+)\((?P<col>\d+)\)"),   # Mesa
+            re.compile(r"(?P<file>\d+)\((?P<line>\d+)\)"),                 # NVIDIA
+            re.compile(r"ERROR: (?P<file>\d+):(?P<line>\d+)")]              # AMD / others
+
+
+def map_log(log: str, src: Source) -> str:
+    """Rewrite driver messages so they name the original file and line."""
+    lines = []
+    for raw in log.strip().splitlines():
+        for pat in _MESSAGE:
+            m = pat.search(raw)
+            if m:
+                raw = raw[:m.start()] + f"{src.name(int(m.group('file')))}:{m.group('line')}" + raw[m.end():]
+                break
+        lines.append(raw.strip())
+    return " | ".join(l for l in lines if l)
+
+
+_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+_DECL = re.compile(r"^\s*(?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|highp|mediump|lowp)\s+)*"
+                   r"(uniform|in|out)\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+([^;{}()]+);", re.M)
+
+
+def declarations(text: str, kind: str = "uniform") -> dict[str, tuple[str, int]]:
+    """``{name: (type, array length or 0)}`` of the ``uniform`` (or ``in``/``out``) declarations in ``text``.
+
+    Comments are ignored; ``uniform vec4 Ka, Kd, Ks;`` declares three. Blocks
+    (``uniform Lights { … }``) are not variables and are left out.
+    """
+    out: dict[str, tuple[str, int]] = {}
+    for m in _DECL.finditer(_COMMENTS.sub(" ", text)):
+        if m.group(1) != kind:
+            continue
+        for part in m.group(3).split(","):
+            part = part.split("=")[0].strip()
+            a = re.fullmatch(r"(\w+)\s*(?:\[\s*(\d*)\s*\])?", part)
+            if a:
+                out[a.group(1)] = (m.group(2), int(a.group(2)) if a.group(2) else 0)
+    return out
