@@ -63,7 +63,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except SintesisError as exc:
-        print(f"sintesis {args.command}: error: {exc}", file=sys.stderr)
+        # One line per problem: a reader's shader that fails to compile lists each error (file:line).
+        for line in str(exc).splitlines() or [type(exc).__name__]:
+            print(f"sintesis {args.command}: error: {line}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"sintesis {args.command}: interrupted", file=sys.stderr)

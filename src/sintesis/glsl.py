@@ -110,8 +110,8 @@ _MESSAGE = [re.compile(r"(?P<file>\d+):(?P<line>\d+)\((?P<col>\d+)\)"),   # Mesa
             re.compile(r"ERROR: (?P<file>\d+):(?P<line>\d+)")]              # AMD / others
 
 
-def map_log(log: str, src: Source) -> str:
-    """Rewrite driver messages so they name the original file and line."""
+def map_log(log: str, src: Source, sep: str = " | ") -> str:
+    """Rewrite driver messages so they name the original file and line; ``sep`` joins them."""
     lines = []
     for raw in log.strip().splitlines():
         for pat in _MESSAGE:
@@ -120,7 +120,7 @@ def map_log(log: str, src: Source) -> str:
                 raw = raw[:m.start()] + f"{src.name(int(m.group('file')))}:{m.group('line')}" + raw[m.end():]
                 break
         lines.append(raw.strip())
-    return " | ".join(l for l in lines if l)
+    return sep.join(l for l in lines if l)
 
 
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)

@@ -162,8 +162,12 @@ class ShaderLibrary:
 
 
 def compile_sources(ctx: moderngl.Context, sources: Mapping[str, Source], name: str,
-                    varyings: tuple[str, ...] = ()) -> Program:
-    """Compile and link preprocessed sources; errors become :class:`ShaderError` at the original file:line."""
+                    varyings: tuple[str, ...] = (), one_per_line: bool = False) -> Program:
+    """Compile and link preprocessed sources; errors become :class:`ShaderError` at the original file:line.
+
+    ``one_per_line``: each driver message on a line of its own, ``file:line: …`` (a reader's
+    program: every error they must fix is listed); otherwise one line, messages joined by `` | ``.
+    """
     try:
         glprog = ctx.program(**{k: s.text for k, s in sources.items()}, varyings=varyings or ())
     except moderngl.Error as exc:
@@ -174,5 +178,7 @@ def compile_sources(ctx: moderngl.Context, sources: Mapping[str, Source], name: 
         body = "\n".join(parts[4:]) if len(parts) > 4 else str(exc)
         src = sources.get(stage) or next(iter(sources.values()))
         label = f" in {STAGES[stage]} stage" if stage in STAGES else ""
+        if one_per_line:
+            raise ShaderError(map_log(body, src, "\n") or f"{name}: GLSL {kind} error{label}") from None
         raise ShaderError(f"{name}: GLSL {kind} error{label}: {map_log(body, src)}") from None
     return Program(glprog, name)

@@ -152,13 +152,16 @@ def merge(base: dict, over: Mapping) -> dict:
     return out
 
 
-def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0) -> dict:
+def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0, files: list | None = None) -> dict:
     """Read a scene file; a top-level ``base = "other.toml"`` is read first and this file merged over it.
 
     Objects and other arrays of the base are kept unless this file gives the
-    same array; parameters and other tables merge key by key.
+    same array; parameters and other tables merge key by key. ``files`` collects
+    the scene files read.
     """
     raw = read_toml(path)
+    if files is not None:
+        files.append(Path(path).resolve())
     ref = raw.pop("base", None)
     if ref is None:
         return raw
@@ -170,15 +173,18 @@ def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0) -> d
     base_path = (folder / ref).resolve()
     if not allow_outside and not base_path.is_relative_to(folder):
         raise SceneError(f"{path}: base: {ref!r} is outside the scene's folder (use --allow-outside to permit it)")
-    return merge(read_with_base(base_path, allow_outside, depth + 1), raw)
+    return merge(read_with_base(base_path, allow_outside, depth + 1, files), raw)
 
 
 def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: bool = False) -> Scene:
     """Read, validate and build a scene file; ``overrides`` are ``NAME=VALUE`` strings."""
     path = Path(path)
-    raw = read_with_base(path, allow_outside)
+    files: list[Path] = []
+    raw = read_with_base(path, allow_outside, files=files)
     raw = apply_overrides(raw, overrides, path)
-    return build_scene(raw, path, allow_outside)
+    scene = build_scene(raw, path, allow_outside)
+    scene.files = list(dict.fromkeys(files + scene.files))  # the scene files first
+    return scene
 
 
 def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = False) -> Scene:
@@ -211,12 +217,14 @@ class _Builder:
         self.meshes: dict[Any, Mesh] = {}
         self.where = ""
         self.count = 0
+        self.files: list[Path] = []  # every file the scene reads (meshes, images, GLSL): what a watcher watches
 
     def resolve(self, ref: str) -> Path:
         p = (self.base / ref).resolve()
         if not self.allow_outside and not p.is_relative_to(self.base):
             raise SceneError(f"{self.path}: {self.where}{ref!r} is outside the scene's folder "
                              f"(use --allow-outside to permit it)")
+        self.files.append(p)
         return p
 
     def scene(self) -> Scene:
@@ -262,7 +270,7 @@ class _Builder:
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
                       samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
                       output=d.render.output, source=self.path, menu=list(d.menu),
-                      transparency=d.render.transparency,
+                      transparency=d.render.transparency, files=self.files,
                       extras={k: getattr(d, k) for k in SCENE_SECTIONS if getattr(d, k, None)})
         # The techniques' sections as plain data (cube maps read now), then the checks that need the
         # whole scene (a mirror names a planar object).

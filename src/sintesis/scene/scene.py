@@ -88,6 +88,7 @@ class Scene(Tracked):
     transparency: str = "sorted"  # or "weighted": how transparent objects are composed (chapter 7)
     extras: dict[str, Any] = field(default_factory=dict)  # technique sections: mirrors, shadows, …
     source: Path | None = None
+    files: list[Path] = field(default_factory=list)  # files a scene file read (itself, meshes, images, GLSL)
     menu: list[Any] = field(default_factory=list)  # viewer pop-up menu entries of the scene
 
     # --- parameters --------------------------------------------------------
