@@ -4,6 +4,7 @@ The public API (imported lazily, so ``import sintesis`` stays fast):
 
 - ``load_scene(path, overrides=(), allow_outside=False)`` → :class:`Scene`
 - ``Scene``, ``Node``, ``Camera``, ``Light``, ``Material`` — plain scene data
+- ``Program(vertex=..., fragment=..., uniforms=...)`` — the reader's own GLSL, from files or strings
 - ``Renderer(width, height, samples=0)`` with ``render(scene, time=0.0)`` → uint8 (H, W, 4)
 - ``render_scene(scene, width=None, height=None)`` — one image in one call
 - ``Mesh``, ``make_primitive(name, **params)``, ``load_mesh(path)`` — chapter 2
@@ -23,7 +24,7 @@ __version__ = "0.1.0"
 _EXPORTS = {
     "load_scene": "sintesis.scene.loader", "build_scene": "sintesis.scene.loader",
     "Scene": "sintesis.scene.scene", "Node": "sintesis.scene.node", "Camera": "sintesis.scene.camera",
-    "Light": "sintesis.scene.light", "Material": "sintesis.scene.material",
+    "Light": "sintesis.scene.light", "Material": "sintesis.scene.material", "Program": "sintesis.scene.program",
     "Renderer": "sintesis.render.renderer", "render_scene": "sintesis.render.renderer",
     "Mesh": "sintesis.geometry.mesh", "make_primitive": "sintesis.geometry.primitives",
     "load_mesh": "sintesis.geometry.io",

@@ -65,6 +65,18 @@ def _resolve(name: str, including: Path | None, search: Iterable[Path]) -> Path:
 def preprocess(path: Path, defines: Mapping[str, object] | None = None,
                search: Iterable[Path] = (SHADER_DIR,)) -> Source:
     """Assemble ``path`` with its includes; defines go right after ``#version``."""
+    return _assemble(Path(path).resolve(), None, defines, search)
+
+
+def preprocess_text(text: str, label: str, defines: Mapping[str, object] | None = None,
+                    search: Iterable[Path] = (SHADER_DIR,)) -> Source:
+    """Assemble GLSL given as a string (errors name it ``label``); its includes resolve in ``search``."""
+    if len(text.encode("utf-8")) > limit("GLSL_BYTES"):
+        raise ShaderError(f"{label}: GLSL source larger than {limit('GLSL_BYTES')} bytes (SINTESIS_MAX_GLSL_BYTES)")
+    return _assemble(Path(label), text, defines, search)
+
+
+def _assemble(path: Path, text: str | None, defines, search) -> Source:
     search = [Path(s) for s in search]
     src = Source("", [])
     out: list[str] = [VERSION]
@@ -74,19 +86,22 @@ def preprocess(path: Path, defines: Mapping[str, object] | None = None,
         out.append(f"#define {k} {'' if v is True else v}".rstrip())
     seen_stack: list[Path] = []
 
-    def emit(p: Path, depth: int) -> None:
+    def emit(p: Path, depth: int, given: str | None = None) -> None:
         if depth > MAX_INCLUDE_DEPTH or p in seen_stack:
             raise ShaderError(f"{p}: #include cycle or nesting deeper than {MAX_INCLUDE_DEPTH}")
         if p not in src.files:
             src.files.append(p)
         idx = src.files.index(p)
         seen_stack.append(p)
-        try:
-            if p.stat().st_size > limit("GLSL_BYTES"):
-                raise ShaderError(f"{p}: GLSL file larger than {limit('GLSL_BYTES')} bytes (SINTESIS_MAX_GLSL_BYTES)")
-            lines = p.read_text(encoding="utf-8").splitlines()
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ShaderError(f"{p}: cannot read shader file ({exc.__class__.__name__})") from None
+        if given is not None:
+            lines = given.splitlines()
+        else:
+            try:
+                if p.stat().st_size > limit("GLSL_BYTES"):
+                    raise ShaderError(f"{p}: GLSL file larger than {limit('GLSL_BYTES')} bytes (SINTESIS_MAX_GLSL_BYTES)")
+                lines = p.read_text(encoding="utf-8").splitlines()
+            except (OSError, UnicodeDecodeError) as exc:
+                raise ShaderError(f"{p}: cannot read shader file ({exc.__class__.__name__})") from None
         out.append(f"#line 1 {idx}")
         for n, line in enumerate(lines, start=1):
             if _VERSION.match(line):
@@ -94,13 +109,13 @@ def preprocess(path: Path, defines: Mapping[str, object] | None = None,
                 continue
             m = _INCLUDE.match(line)
             if m:
-                emit(_resolve(m.group(1), p, search), depth + 1)
+                emit(_resolve(m.group(1), None if given is not None else p, search), depth + 1)
                 out.append(f"#line {n + 1} {idx}")
                 continue
             out.append(line)
         seen_stack.pop()
 
-    emit(Path(path).resolve(), 0)
+    emit(path, 0, text)
     src.text = "\n".join(out) + "\n"
     return src
 
@@ -124,7 +139,7 @@ def map_log(log: str, src: Source, sep: str = " | ") -> str:
 
 
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
-_DECL = re.compile(r"^\s*(?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|highp|mediump|lowp)\s+)*"
+_DECL = re.compile(r"(?:^|(?<=[;}]))\s*(?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|highp|mediump|lowp)\s+)*"
                    r"(uniform|in|out)\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+([^;{}()]+);", re.M)
 
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..errors import ShaderError
 from ..geometry.mesh import Mesh
+from ..scene.program import ATTRIBUTES
 from .shaders import Program
 
 MODES = {
@@ -42,7 +43,7 @@ class GpuMesh:
         if v is None:
             content = []
             for attr in program.attributes:
-                name = attr.removeprefix("in_")
+                name = ATTRIBUTES.get(attr, attr.removeprefix("in_"))  # the book's names too (posicion, vNormal)
                 if name in self.buffers:
                     content.append((self.buffers[name], f"{self.components[name]}f", attr))
                 elif attr.startswith("in_instance") or attr.startswith("inst_"):

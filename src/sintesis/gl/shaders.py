@@ -93,6 +93,11 @@ class Program:
         _write(m, value)
         return True
 
+    def size_of(self, key: str) -> int | None:
+        """Components of active uniform ``key`` (3 for a vec3, 9 for a mat3), or None when it is not active."""
+        m = self._members.get(key)
+        return m.dimension if isinstance(m, moderngl.Uniform) else None
+
     def attribute(self, key: str):
         m = self._members.get(key)
         if not isinstance(m, moderngl.Attribute):

@@ -59,8 +59,10 @@ class _Targets:
 
 
 def draw_weighted(renderer, frame: Frame, items: list[DrawItem], targets: _Targets) -> None:
-    additive = [it for it in items if it.material.blend == "additive"]
-    weighted = [it for it in items if it.material.blend != "additive"]
+    # Additive blending is order-independent already; a reader's program writes its own colour, not the
+    # method's two outputs: both are drawn sorted after the composite.
+    additive = [it for it in items if it.material.blend == "additive" or it.node.program is not None]
+    weighted = [it for it in items if it not in additive]
     if weighted:
         t = targets.at(renderer.ctx, frame.target.size)
         t.accumulation.clear((0.0, 0.0, 0.0, 0.0))

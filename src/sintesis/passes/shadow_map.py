@@ -104,7 +104,8 @@ def prepare(renderer, frame: Frame, spec: sections.Shadows, targets: dict) -> No
     with renderer.state(framebuffer=target.fbo, depth_test=True):
         target.fbo.clear(depth=1.0)
         for it in casters:
-            renderer.draw_item(it, light_frame, program=depth_prog, polygon_offset=DEPTH_OFFSET, cull=False)
+            renderer.draw_item(it, light_frame, program=renderer.depth_program(it, depth_prog),
+                               polygon_offset=DEPTH_OFFSET, cull=False)
     ctx.scissor = frame.viewport
     frame.target.use()
     ctx.viewport = frame.viewport

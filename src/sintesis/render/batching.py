@@ -111,10 +111,12 @@ class _Plan:
             mk = keys.get(id(it.material))
             if mk is None:
                 mk = keys[id(it.material)] = material_key(it.material)
-            groups[(id(it.mesh), mk, bool(dets[i] < 0))].append(i)
+            groups[(id(it.mesh), mk, bool(dets[i] < 0), id(it.node.program))].append(i)
         self.groups = []
-        for (_, _, mirrored), idx in groups.items():
-            self.groups.append(_Group(items, idx, models, mirrored, len(idx) < MIN_INSTANCES))
+        for (_, _, mirrored, _), idx in groups.items():
+            # A reader's program has no instanced variant (its model matrix is a uniform): drawn one by one.
+            single = len(idx) < MIN_INSTANCES or items[idx[0]].node.program is not None
+            self.groups.append(_Group(items, idx, models, mirrored, single))
 
 
 MAX_PLANS = 8  # lists of items kept per renderer: the frame's opaque objects, a mirror's reflection, …

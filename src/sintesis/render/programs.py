@@ -43,15 +43,24 @@ def shading_defines(shading: str, defines: Mapping[str, Any] | None = None) -> t
 
 
 def program_parameters(item, frame, features: list[tuple[Any, Any]],
-                       defines: Mapping[str, Any] | None = None) -> tuple[str, dict[str, Any]]:
-    """(program name, defines) for drawing ``item`` in ``frame``; ``features`` from :func:`features_of`.
+                       defines: Mapping[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
+    """(program, defines) for drawing ``item`` in ``frame``; ``features`` from :func:`features_of`.
 
-    ``defines`` are the caller's own (``INSTANCED``, a weighted-transparency pass).
+    The program is a built-in program's name (``"materials/phong"``), or the reader's own
+    :class:`~sintesis.scene.program.Program` when the object names one: it gets the same
+    frame-wide defines (lights, a shadow map, a clip plane) and none of the material
+    features, which are blocks of the built-in programs. ``defines`` are the caller's own
+    (``INSTANCED``, a weighted-transparency pass).
     """
     m = item.material
     surface = item.mesh.is_surface
     shading = m.shading if surface else "unlit"
     d = dict(defines or {})
+    user = item.node.program
+    if user is not None:
+        features = []
+        d.pop("INSTANCED", None)
+        d.pop("INSTANCE_MATERIAL", None)
     if m.textures:
         if len(m.textures) > MAX_TEXTURES:
             raise ParameterError(f"{item.name}: {len(m.textures)} textures; at most {MAX_TEXTURES} per material")
@@ -79,6 +88,9 @@ def program_parameters(item, frame, features: list[tuple[Any, Any]],
         for technique, value in features:
             d.update(technique.defines(item, value))
             per_fragment = per_fragment or shading not in technique.shadings
+    if user is not None:
+        d.setdefault("MAX_LIGHTS", MAX_LIGHTS)  # so a reader's program may #include "common/phong.glsl"
+        return user, d
     if per_fragment:
         shading = "phong"  # normals per fragment (bump, environment, a shadow map): the Phong program has them all
     return shading_defines(shading, d)

@@ -42,6 +42,7 @@ from .faces import face_state
 from .frame import Frame
 from .lights import BLOCK_SIZE, pack_lights
 from .programs import features_of, program_parameters, shading_defines
+from .user_programs import UserPrograms, bind_builtins, bind_own_uniforms
 
 LIGHTS_BINDING = 0
 
@@ -72,6 +73,7 @@ class Renderer:
         self.meshes = MeshCache(self.ctx)
         self.textures = TextureCache(self.ctx)
         self.batches = Batches(self.ctx)
+        self.user_programs = UserPrograms(self)
         self.target = RenderTarget(self.ctx, int(width), int(height), samples)
         self.lights_ubo = self.ctx.buffer(reserve=BLOCK_SIZE)
         self.state = state_of(self.ctx)  # ``with renderer.state(...)``: nestable GL state (gl/state.py)
@@ -113,6 +115,7 @@ class Renderer:
         self._technique_states.clear()
         self.resources.clear()
         self.batches.release()
+        self.user_programs.release()
         self.textures.release()
         self.meshes.release()
         self.shaders.release()
@@ -265,7 +268,9 @@ class Renderer:
         """The built-in program of a shading (``unlit``, ``flat``, ``gouraud``, ``phong``) with ``defines``."""
         return self._program(*shading_defines(shading, defines))
 
-    def _program(self, name: str, defines: dict[str, Any]) -> Program:
+    def _program(self, name, defines: dict[str, Any]) -> Program:
+        if not isinstance(name, str):  # a reader's own program
+            return self.user_programs.get(name, defines)
         prog = self.shaders.get(name, defines)
         if name != "materials/unlit":
             prog.bind_block("Lights", LIGHTS_BINDING)
@@ -277,6 +282,13 @@ class Renderer:
         features = features_of(item.material, self.material_techniques)
         return self._program(*program_parameters(item, frame, features, defines))
 
+    def depth_program(self, item: DrawItem, default: Program) -> Program:
+        """The program that draws ``item``'s depth only: ``default``, or a reader's vertex stage with no colour."""
+        user = item.node.program
+        if user is None:
+            return default
+        return self.user_programs.get(user, {"MAX_LIGHTS": 16}, depth_only=True)
+
     def draw_item(self, item: DrawItem, frame: Frame, program: Program | None = None,
                   model: np.ndarray | None = None, color=None, uniforms: Mapping[str, Any] | None = None,
                   mode: int | None = None, instances: int = 1, defines: Mapping[str, Any] | None = None,
@@ -287,9 +299,16 @@ class Renderer:
         """
         prog = program or self.material_program(item, defines, frame)
         model = item.model if model is None else model
-        prog.set_if_present("model", model)
-        prog.set_if_present("normal_matrix", T.normal_matrix(frame.view @ model))
-        self.set_material_uniforms(prog, item, frame, color)
+        user = item.node.program
+        if user is not None and (program is None or prog.name == user.label):
+            bind_builtins(self, prog, item, frame, model)  # a reader's program: the built-in names, its uniforms
+            bind_own_uniforms(self, prog, user, frame)
+            for k, v in frame.uniforms.items():
+                prog.set_if_present(k, v)
+        else:
+            prog.set_if_present("model", model)
+            prog.set_if_present("normal_matrix", T.normal_matrix(frame.view @ model))
+            self.set_material_uniforms(prog, item, frame, color)
         for k, v in (uniforms or {}).items():
             prog[k] = v
         for k, v in face_state(item.material, item.mesh, np.linalg.det(model[:3, :3]) < 0).items():

@@ -265,6 +265,10 @@ class _Builder:
             lights.append(Light(type=l.type, position=fixed["position"], direction=fixed["direction"],
                                 La=tuple(l.La), Ld=tuple(l.Ld), Ls=tuple(l.Ls), attenuation=tuple(l.attenuation),
                                 cutoff=l.cutoff, exponent=l.exponent, name=l.name, expressions=expr))
+        self.programs = {}
+        for name, ps in d.programs.items():
+            self.where = ""  # the program's messages name it
+            self.programs[name] = self._technique(lambda p, _r, n=name: self.program(n, p), ps)
         nodes = [self.node(o, f"objects[{i}]") for i, o in enumerate(d.objects)]
         scene = Scene(nodes=nodes, camera=camera, lights=lights, background=tuple(d.render.background[:3]),
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
@@ -282,16 +286,71 @@ class _Builder:
         for sec in SECTIONS:
             if sec.check is not None:
                 self._technique(lambda sc, _resolve, check=sec.check: check(sc), scene)
-        # Check every expression once now, so a bad name fails at load, not mid-render.
         self.where = ""
+        self._resolve_post(scene)
+        # Check every expression once now, so a bad name fails at load, not mid-render.
         try:
             scene.collect(0.0)
             env0 = scene.env(0.0)
             scene.lights_at(env0)
             scene.camera_at(env0)
+            for program in self.programs.values():
+                self.where = f"{program.label}: "
+                program.check_expressions(env0)
         except SceneError as exc:
-            raise SceneError(f"{self.path}: {exc}") from None
+            raise SceneError(f"{self.path}: {self.where}{exc}") from None
+        scene.files = list(dict.fromkeys(self.files))
         return scene
+
+    def program(self, name: str, section):
+        """A ``[programs.NAME]`` table as a :class:`~sintesis.scene.program.Program` (files read and checked now)."""
+        from .program import BOOK_PREFIX, Program
+        stages = {}
+        for stage in ("vertex", "fragment", "geometry"):
+            ref = getattr(section, stage)
+            if ref is not None:
+                stages[stage] = ref if ref.startswith(BOOK_PREFIX) else self.resolve(ref)
+        program = Program(**stages, uniforms=dict(section.uniforms), name=name, folder=self.base,
+                          resolve=self.resolve)
+        self.files.extend(program.files)
+        return program
+
+    def object_program(self, ref: str):
+        """The program an object names: one of the scene's ``[programs]`` or a ``book:`` program."""
+        from .program import BOOK_PREFIX, Program, book_program_names
+        if ref in self.programs:
+            return self.programs[ref]
+        if ref.startswith(BOOK_PREFIX):
+            key = ("program", ref)
+            if key not in self.meshes:
+                name = ref[len(BOOK_PREFIX):]
+                if name not in book_program_names():
+                    raise SceneError(f"{self.path}: {self.where}program: no book program {ref!r} "
+                                     f"(book programs: {', '.join(book_program_names()) or 'none'})")
+                self.meshes[key] = self._technique(lambda r, _r: Program(vertex=r, fragment=r, name=r), ref)
+            return self.meshes[key]
+        own = ", ".join(self.programs) or "none"
+        raise SceneError(f"{self.path}: {self.where}program: unknown program {ref!r} (the scene's programs: {own}; "
+                         f"or book:NAME)")
+
+    def _resolve_post(self, scene) -> None:
+        """A reader's image shader in ``[render] post`` is a file of the scene's folder: resolve it now."""
+        for i, step in enumerate(scene.post):
+            self.where = f"render.post[{i}]: "
+            if isinstance(step, dict) and isinstance(step.get("shader"), str) and \
+                    not step["shader"].startswith("book:"):
+                path = self.resolve(step["shader"])
+                if not path.is_file():
+                    raise SceneError(f"{self.path}: {self.where}shader: no such GLSL file {step['shader']!r}")
+                scene.post[i] = {**step, "shader": str(path)}
+            elif isinstance(step, str) and step.startswith("shader:"):
+                ref, sep, rest = step[len("shader:"):].partition(":")
+                if ref and not ref.startswith("book"):
+                    path = self.resolve(ref)
+                    if not path.is_file():
+                        raise SceneError(f"{self.path}: {self.where}no such GLSL file {ref!r}")
+                    scene.post[i] = f"shader:{path}{sep}{rest}"
+        self.where = ""
 
     def material(self, o: ObjectSection) -> Material:
         ref = o.material
@@ -416,11 +475,16 @@ class _Builder:
             if any(OBJECT_SECTIONS[k].needs_tangents for k in material.features if k in OBJECT_SECTIONS) and not mesh.has("tangent"):
                 base = mesh  # bump mapping (section 8.4) needs tangents from the texture coordinates
                 mesh = self._cached(("tangents", id(base)), lambda: self._technique(lambda m, _r: m.with_tangents(), base))
+        program = None
+        if o.program is not None:
+            program = self.object_program(o.program)
+            if mesh is not None:
+                self._technique(lambda m, _r: program.check_mesh(m, "program: "), mesh)
         ops = [(k, v) for op in o.transform for k, v in op.items()]
         children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)]
         self.where = f"{where}: "
         return Node(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
-                    visible=o.visible, pickable=o.pickable)
+                    visible=o.visible, pickable=o.pickable, program=program)
 
     def _technique(self, load, value):
         """Run a section's converter or check; its errors become one line naming the file and the key."""

@@ -81,6 +81,7 @@ class Node(Tracked):
     visible: Any = True  # a bool or an expression
     pickable: bool = True
     features: dict[str, Any] = field(default_factory=dict)  # per-object technique options
+    program: Any = None  # a reader's Program (scene/program.py) the object is drawn with, or None
     _static: tuple | None = field(default=None, repr=False, compare=False)
 
     def local_matrix(self, env: Mapping[str, float] | None = None) -> np.ndarray:

@@ -147,6 +147,7 @@ class _ObjectBase(_Strict):
     children: list["ObjectSection"] = []  # ObjectSection: this class with the technique keys added below
     visible: Union[bool, str] = True
     pickable: bool = True
+    program: Optional[str] = None  # a [programs.NAME] of the scene, or "book:listing-5.2"
 
     _c = field_validator("color")(_fixed(3, "color"))
 
@@ -191,6 +192,15 @@ EXTRA_SECTIONS: tuple[str, ...] = tuple(sec.key for sec in SECTIONS if sec.place
 OBJECT_FEATURES: tuple[str, ...] = tuple(sec.key for sec in SECTIONS if sec.place == "object")
 
 
+class ProgramSection(_Strict):
+    """``[programs.NAME]``: a reader's GLSL program (files relative to the scene) and its uniforms."""
+
+    vertex: Optional[str] = None
+    fragment: Optional[str] = None
+    geometry: Optional[str] = None
+    uniforms: dict[str, Any] = {}
+
+
 class _SceneFileBase(_Strict):
     render: RenderSection = RenderSection()
     camera: CameraSection = CameraSection()
@@ -200,6 +210,7 @@ class _SceneFileBase(_Strict):
     materials: dict[str, MaterialSection] = {}
     objects: list[ObjectSection] = []
     menu: list[dict[str, Any]] = []
+    programs: dict[str, ProgramSection] = {}  # the reader's own shaders; objects name them (program = "NAME")
 
 
 SceneFile = create_model("SceneFile", __base__=_SceneFileBase, **_section_fields("scene"))
