@@ -20,3 +20,21 @@ def listing_1_1() -> np.ndarray:
     from ..scene import Scene
     # The first program only clears the window to a colour: an empty scene.
     return render_scene(Scene(background=(0.2, 0.3, 0.5)), 128, 96)
+
+
+@entry("listing-1.2-program", "Listing 1.2 as a program file (book:listing-1.2) beside the built-in unlit program",
+       spec=("C13.5", "C1.3"), chapter=1, source="Listing 1.2")
+def listing_1_2_program() -> np.ndarray:
+    import tomllib
+    from ..render import render_scene
+    from ..scene import build_scene
+    from . import scene_path
+    from .compose import tile
+    path = scene_path("listing_1_2.toml")
+    with open(path, "rb") as f:
+        table = tomllib.load(f)
+    # The listing does not transform the vertex: the triangle's coordinates are already clip coordinates,
+    # and the scene's camera (an ortho view of −1..1 from +Z) maps x and y to themselves.
+    table["objects"][0]["program"] = "book:listing-1.2"
+    book = render_scene(build_scene(table, path), 128, 128)
+    return tile([book, render_file("listing_1_2.toml", (128, 128))], ["book:listing-1.2", "built-in unlit"])

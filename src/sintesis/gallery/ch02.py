@@ -102,3 +102,22 @@ def strips() -> np.ndarray:
     from . import compose
     img = _render(_lit_scene(m, shading="gouraud", eye=(2.0, 2.2, 2.6)), 160, 160)
     return compose.label(img, f"{count} strips for {sphere.triangle_count} triangles")
+
+
+@entry("listing-2.3-program", "Listing 2.3 as a program file (book:listing-2.3): position and colour attributes, "
+       "beside the built-in unlit program", spec=("C13.5", "C2.8"), chapter=2, source="Listing 2.3")
+def listing_2_3_program() -> np.ndarray:
+    import tomllib
+    from ..render import render_scene
+    from ..scene import build_scene
+    from . import scene_path
+    path = scene_path("exercise_2_3.toml")
+    with open(path, "rb") as f:
+        table = tomllib.load(f)
+    # Like Listing 1.2 the listing uses the position as given (clip coordinates); an ortho view of −1..1
+    # from +Z maps x and y to themselves, so the built-in program, drawn through it, shows the same.
+    table["camera"].update(left=-1.0, right=1.0, bottom=-1.0, top=1.0)
+    builtin = render_scene(build_scene(table, path), 128, 128)
+    table["objects"][0]["program"] = "book:listing-2.3"
+    book = render_scene(build_scene(table, path), 128, 128)
+    return tile([book, builtin], ["book:listing-2.3", "built-in unlit"])

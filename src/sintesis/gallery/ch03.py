@@ -43,3 +43,37 @@ def exercise_3_5() -> np.ndarray:
     poses = [(), ("crane.turn=-30", "crane.trolley=3", "crane.hoist=7"), ("crane.turn=100", "crane.hoist=1")]
     imgs = [render_file("crane.toml", (160, 120), sets) for sets in poses]
     return tile(imgs, ["turn 30, load at 7", "turn −30, trolley 3, lowered", "turn 100, raised"])
+
+
+def listing_3_1_scene(program: str | None = None):
+    """A cube and a squashed sphere, turned and scaled by their model matrices, side by side in the clip cube.
+
+    Listing 3.1 has no camera: M alone takes a vertex to clip coordinates. The ortho view of −1..1 from +Z
+    maps x and y to themselves, so the built-in programs, drawn through it, put every vertex at the same
+    pixel. The two objects do not overlap: with M alone, clip z is the object's z, not its negation, so
+    where convex shapes overlapped the farther one would win the depth test.
+    """
+    from ..scene import build_scene
+    objects = [{"mesh": "cube", "color": [0.3, 0.5, 0.8],
+                "transform": [{"translate": [-0.48, 0.0, 0.0]}, {"rotate_x": 25}, {"rotate_y": 35},
+                              {"scale": [0.62, 0.46, 0.54]}]},
+               {"mesh": {"primitive": "sphere", "segments": 48, "rings": 24}, "color": [0.8, 0.5, 0.3],
+                "transform": [{"translate": [0.5, 0.0, 0.0]}, {"rotate_z": 30}, {"scale": [0.42, 0.22, 0.3]}]}]
+    for o in objects:
+        o["material"] = {"shading": "unlit"}
+        if program is not None:
+            o["program"] = program
+    return build_scene({"render": {"background": [1.0, 1.0, 1.0]},
+                        "camera": {"projection": "ortho", "eye": [0.0, 0.0, 2.0], "target": [0.0, 0.0, 0.0],
+                                   "left": -1.0, "right": 1.0, "bottom": -1.0, "top": 1.0, "near": 0.5,
+                                   "far": 3.5},
+                        "objects": objects})
+
+
+@entry("listing-3.1-program", "Listing 3.1 as a program file (book:listing-3.1): positions by M, normals by N, "
+       "beside the built-in unlit program", spec=("C13.5", "C3.3"), chapter=3, source="Listing 3.1")
+def listing_3_1_program() -> np.ndarray:
+    from ..render import render_scene
+    from .compose import tile
+    imgs = [render_scene(listing_3_1_scene("book:listing-3.1"), 160, 160), render_scene(listing_3_1_scene(), 160, 160)]
+    return tile(imgs, ["book:listing-3.1", "built-in unlit"])

@@ -93,3 +93,39 @@ def exercise_5_1() -> np.ndarray:
                 node.material = node.material.with_(shading=shading)
         imgs.append(render_scene(sc, 160, 120))
     return tile(imgs, ["Gouraud", "Phong"])
+
+
+# The book's own shaders (shaders/book/), drawn through the reader's-program path beside the built-in
+# programs. The listings are written for one point light (Lp a position); the light is not attenuated,
+# as Listing 5.1 leaves the factor out.
+LISTING_LIGHT = {"type": "point", "position": [3.0, 2.5, 4.0], "La": [0.4, 0.4, 0.4], "Ld": [1.0, 1.0, 1.0],
+                 "Ls": [1.0, 1.0, 1.0]}
+LISTING_MATERIAL = {"ka": [0.25, 0.1, 0.05], "kd": [0.8, 0.35, 0.15], "ks": [0.9, 0.9, 0.9], "shininess": 40.0}
+
+
+def listing_sphere(shading: str = "phong", program: str | None = None, segments: int = 24, rings: int = 12):
+    """A sphere lit by one point light, drawn with a built-in ``shading`` or a ``program`` (``"book:…"``)."""
+    from ..scene import build_scene
+    obj = {"mesh": {"primitive": "sphere", "segments": segments, "rings": rings},
+           "material": dict(LISTING_MATERIAL, shading=shading)}
+    if program is not None:
+        obj["program"] = program
+    return build_scene({"render": {"background": [1.0, 1.0, 1.0]},
+                        "camera": {"eye": [0.0, 0.0, 4.2], "target": [0.0, 0.0, 0.0], "fovy": 35.0},
+                        "lights": [LISTING_LIGHT], "objects": [obj]})
+
+
+@entry("listing-5.2-program", "Listing 5.2 (with 5.1's phong) as a program file beside the built-in Gouraud",
+       spec=("C13.5", "C5.4"), chapter=5, source="Listings 5.1, 5.2")
+def listing_5_2_program() -> np.ndarray:
+    imgs = [_render(listing_sphere(program="book:listing-5.2"), 112, 112),
+            _render(listing_sphere("gouraud"), 112, 112)]
+    return tile(imgs, ["book:listing-5.2", "built-in Gouraud"])
+
+
+@entry("listing-5.3-program", "Listing 5.3 (with 5.1's phong) as a program file beside the built-in Phong",
+       spec=("C13.5", "C5.4"), chapter=5, source="Listings 5.1, 5.3")
+def listing_5_3_program() -> np.ndarray:
+    imgs = [_render(listing_sphere(program="book:listing-5.3"), 112, 112),
+            _render(listing_sphere("phong"), 112, 112)]
+    return tile(imgs, ["book:listing-5.3", "built-in Phong"])

@@ -97,3 +97,20 @@ def listing_6_3() -> np.ndarray:
     two = _render(_quad_scene([{"file": "brick.jpg"}, {"file": "cat.jpg", "unit": 1}]))
     cat = _render(_quad_scene([{"file": "cat.jpg"}]))
     return tile([one, cat, two], ["unit 0", "unit 1", "unit 0 × unit 1"])
+
+
+@entry("listing-6.3-program", "Listing 6.3 as a program file (book:listing-6.3) beside the built-in unlit texture",
+       spec=("C13.5", "C6.3"), chapter=6, source="Listing 6.3")
+def listing_6_3_program() -> np.ndarray:
+    from ..scene import build_scene
+    texture = {"file": "brick.jpg", "filter": "linear"}
+    builtin = _quad_scene(texture, eye=(0.6, 0.4, 2.2), projection="perspective", fovy=50)
+    # The listing's sampler is called Img: the program's uniforms give it the image (read with linear
+    # filtering, as the built-in texture here is).
+    table = {"render": {"background": [1, 1, 1]},
+             "camera": {"eye": [0.6, 0.4, 2.2], "target": [0, 0, 0], "fovy": 50, "near": 0.1, "far": 50},
+             "programs": {"textured": {"vertex": "book:listing-6.3", "fragment": "book:listing-6.3",
+                                       "uniforms": {"Img": "brick.jpg"}}},
+             "objects": [{"mesh": "quad", "program": "textured"}]}
+    book = build_scene(table, scene_path("textures.toml"))
+    return tile([_render(book, 112, 112), _render(builtin, 112, 112)], ["book:listing-6.3", "built-in unlit"])

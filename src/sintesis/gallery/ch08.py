@@ -106,3 +106,43 @@ def figure_8_7() -> np.ndarray:
     moved = render_file("ch8_displacement.toml")
     return tile([flat, moved], ["amount = 0", "amount = 0.45"])
 
+
+
+# The book's shaders of this chapter (shaders/book/), drawn through the reader's-program path beside the
+# built-in techniques. The vertex stages the book does not print light per vertex with Listing 5.1's
+# phong, for one point light, so the built-in side is drawn with Gouraud shading and the same light.
+LISTING_LIGHT = {"type": "point", "position": [2.5, 3.0, 4.0], "La": [0.35, 0.35, 0.35]}
+
+
+def _with_program(table: dict, program: dict, features: tuple[str, ...]) -> dict:
+    """The same scene with its first object drawn by ``program`` instead of the built-in ``features``."""
+    import copy
+    out = copy.deepcopy(table)
+    out["programs"] = {"book": program}
+    obj = out["objects"][0]
+    for key in features:
+        obj.pop(key, None)
+    obj["program"] = "book"
+    return out
+
+
+def _render_table(table: dict, w: int = 112, h: int = 112) -> np.ndarray:
+    from ..render import render_scene
+    from ..scene import build_scene
+    return render_scene(build_scene(table, scene_path("textures.toml")), w, h)
+
+
+@entry("listing-8.3-program", "Listing 8.3 as a program file (book:listing-8.3) beside the built-in lattice",
+       spec=("C13.5", "C8.2"), chapter=8, source="Listing 8.3")
+def listing_8_3_program() -> np.ndarray:
+    table = {"render": {"background": [1, 1, 1]},
+             "camera": {"eye": [0.0, 0.9, 3.2], "target": [0, 0, 0], "fovy": 40.0},
+             "lights": [LISTING_LIGHT],
+             "objects": [{"mesh": {"primitive": "sphere", "segments": 64, "rings": 32},
+                          "material": {"color": [0.95, 0.55, 0.15], "ks": [0.4, 0.4, 0.4], "shininess": 30.0,
+                                       "shading": "gouraud"},
+                          "double_sided": True, "lattice": {"repeat": [16, 8], "size": [0.25, 0.25]}}]}
+    # nVeces and talla are the listing's own uniforms: the built-in lattice's repeat and size.
+    book = _with_program(table, {"vertex": "book:listing-8.3", "fragment": "book:listing-8.3",
+                                 "uniforms": {"nVeces": [16, 8], "talla": [0.25, 0.25]}}, ("lattice",))
+    return tile([_render_table(book), _render_table(table)], ["book:listing-8.3", "built-in lattice"])

@@ -61,3 +61,32 @@ def crane_animated() -> np.ndarray:
        spec=("C12.1", "C11.5"), chapter=12, source="Sections 11.4, 12.1")
 def camera_path() -> np.ndarray:
     return _frames("anim_camera_path.toml", (0.0, 2.5, 5.0, 7.5), (124, 93))
+
+
+@entry("listing-12.1-program", "Listing 12.1 as a program file (book:listing-12.1) beside the built-in noise "
+       "displacement, at two times", spec=("C13.5", "C12.1"), chapter=12, source="Listing 12.1")
+def listing_12_1_program() -> np.ndarray:
+    from ..passes.animate import NOISE2D_SIZE
+    from ..render import Renderer
+    from ..scene import build_scene
+    from ..textures.noise import noise_texture2d
+    # ruido: the noise image the built-in animation reads (seed 0), given to the listing as an image.
+    ruido = noise_texture2d(NOISE2D_SIZE, seed=0, scale=4, octaves=3, tileable=True)
+    s1, s2 = 1.0, 0.35
+    ball = {"mesh": {"primitive": "sphere", "segments": 96, "rings": 48},
+            "material": {"color": [0.85, 0.25, 0.12], "ks": [0.3, 0.3, 0.3], "shininess": 20.0}}
+    base = {"render": {"background": [0.12, 0.13, 0.18]},
+            "camera": {"eye": [0.0, 0.5, 3.6], "target": [0.15, 0.15, 0.0], "fovy": 45.0},
+            "lights": [{"type": "point", "position": [2.0, 3.0, 4.0], "La": [0.3, 0.3, 0.3]}]}
+    # The listing adds tiempo to both noise coordinates and moves the vertex by the texel's (r, g, b)·S2,
+    # that is along (1, 1, 1) for a grey noise; the built-in moves it along the normal by the same noise,
+    # read at the same coordinates.
+    book = build_scene({**base, "programs": {"ondas": {"vertex": "book:listing-12.1", "fragment": "book:listing-12.1",
+                                                       "uniforms": {"ruido": ruido, "S1": s1, "S2": s2}}},
+                        "objects": [{**ball, "program": "ondas"}]})
+    builtin = build_scene({**base, "objects": [{**ball, "animate": {"displace_noise": {"s1": s1, "s2": s2}}}]})
+    times = (0.0, 0.25)
+    with Renderer(124, 100) as r:
+        images = [r.render(book, time=t) for t in times] + [r.render(builtin, time=t) for t in times]
+    return tile(images, [f"listing 12.1, {t:g} s" for t in times] + [f"built-in, {t:g} s" for t in times],
+                cols=2)
