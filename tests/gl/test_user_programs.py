@@ -256,3 +256,73 @@ def test_a_sampler_uniform_takes_an_image_file(tmp_path):
     raw["programs"]["t"]["uniforms"]["pattern"] = "nothere.png"
     with pytest.raises(SceneError, match="no such image file 'nothere.png'"):
         build_scene(raw, tmp_path / "s.toml")
+
+
+@pytest.mark.parametrize("listing, shading", [("book:listing-5.2", "gouraud"), ("book:listing-5.3", "phong")])
+def test_the_books_lighting_listings_match_the_builtin_programs(listing, shading):
+    """Listing 5.2 (Gouraud, with 5.1's phong) and 5.3 (Phong) as printed, with the book's names, against
+    sintesis's own programs on a finely tessellated sphere (5.3 does not renormalise the interpolated
+    vectors; at 160×80 quads that costs less than the 3 levels allowed)."""
+    from sintesis.gallery.ch05 import listing_sphere
+    with Renderer(160, 160) as r:
+        book = r.render(listing_sphere(program=listing, segments=160, rings=80)).astype(int)
+        builtin = r.render(listing_sphere(shading, segments=160, rings=80)).astype(int)
+    lit = builtin[..., 0] < 250  # the sphere, not the white background
+    assert lit.sum() > 10_000
+    assert np.abs(book - builtin)[..., :3].max() <= 3
+
+
+def _teapot_pixels(image):
+    return image[..., :3].astype(int)
+
+
+def test_a_sampler_cube_takes_a_folder_of_faces_listing_8_1():
+    """Listing 8.1 reads ``mapa``, a samplerCube given the same six-face folder as the built-in
+    environment map. The listing reflects per vertex (as printed), the built-in per fragment: the
+    two agree except where the interpolated vector crosses an edge of the sky's pattern."""
+    import tomllib
+    from sintesis.gallery import scene_path
+    from sintesis.gallery.ch08 import _with_program
+    path = scene_path("ch8_environment.toml")
+    with open(path, "rb") as f:
+        table = tomllib.load(f)
+    table.pop("skybox")
+    table["objects"][0]["environment"] = {"map": "cubemap", "amount": 1.0}
+    book = _with_program(table, {"vertex": "book:listing-8.1", "fragment": "book:listing-8.1",
+                                 "uniforms": {"mapa": "cubemap"}}, ("environment",))
+    with Renderer(96, 96) as r:
+        a = _teapot_pixels(r.render(build_scene(book, path)))
+        b = _teapot_pixels(r.render(build_scene(table, path)))
+    teapot = b.sum(-1) > 0
+    assert teapot.sum() > 800 and (a.sum(-1) > 0).sum() == pytest.approx(teapot.sum(), abs=20)
+    d = np.abs(a - b).max(-1)[teapot]
+    assert np.median(d) <= 1 and np.percentile(d, 90) <= 6, (np.median(d), np.percentile(d, 90))
+    # The wrong folder is one line naming the key.
+    book["programs"]["book"]["uniforms"]["mapa"] = "textures.toml"
+    with pytest.raises(SceneError, match=r"uniforms\.mapa: a samplerCube takes a folder of six face images"):
+        build_scene(book, path)
+
+
+def test_a_sampler_3d_takes_a_volume_listing_8_4(tmp_path):
+    """Section 8.3's read of the 3D texture (book:listing-8.4) from a .npy volume: a volume of one
+    grey value v gives the Gouraud-lit colour times v·S2, as computed."""
+    np.save(tmp_path / "madera.npy", np.full((4, 4, 4, 3), 0.5, np.float32))
+    np.save(tmp_path / "flat.npy", np.zeros((4, 4), np.float32))
+    obj = {"mesh": {"primitive": "sphere", "segments": 48, "rings": 24}, "material": {"color": [0.7, 0.7, 0.7],
+           "ks": [0, 0, 0], "shading": "gouraud"}}  # no highlight: the lit colour stays below 1
+    base = {"render": {"background": [0, 0, 0]}, "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]},
+            "lights": [{"type": "point", "position": [2, 2, 3]}]}
+    book = {**base, "programs": {"p": {"vertex": "book:listing-8.4", "fragment": "book:listing-8.4",
+                                       "uniforms": {"madera": "madera.npy", "S1": 1.0, "S2": 1.5}}},
+            "objects": [{**obj, "program": "p"}]}
+    with Renderer(48, 48) as r:
+        a = _teapot_pixels(r.render(build_scene(book, tmp_path / "s.toml")))
+        book["programs"]["p"]["uniforms"]["S2"] = 2.0  # v·S2 = 1: the lit colour itself
+        lit = _teapot_pixels(r.render(build_scene(book, tmp_path / "s.toml")))
+    assert (tmp_path / "madera.npy").resolve() in build_scene(book, tmp_path / "s.toml").files  # watched
+    sphere = lit.sum(-1) > 30
+    assert sphere.sum() > 500
+    np.testing.assert_allclose(a[sphere], lit[sphere] * 0.75, atol=1.5)
+    book["programs"]["p"]["uniforms"]["madera"] = "flat.npy"
+    with pytest.raises(SceneError, match=r"uniforms\.madera: .*\(4, 4\)"):
+        build_scene(book, tmp_path / "s.toml")

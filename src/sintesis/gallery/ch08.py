@@ -146,3 +146,48 @@ def listing_8_3_program() -> np.ndarray:
     book = _with_program(table, {"vertex": "book:listing-8.3", "fragment": "book:listing-8.3",
                                  "uniforms": {"nVeces": [16, 8], "talla": [0.25, 0.25]}}, ("lattice",))
     return tile([_render_table(book), _render_table(table)], ["book:listing-8.3", "built-in lattice"])
+
+
+@entry("listing-8.1-program", "Listing 8.1 as a program file (book:listing-8.1) beside the built-in environment map",
+       spec=("C13.5", "C8.1"), chapter=8, source="Listing 8.1")
+def listing_8_1_program() -> np.ndarray:
+    import tomllib
+    path = scene_path("ch8_environment.toml")
+    with open(path, "rb") as f:
+        table = tomllib.load(f)
+    obj = table["objects"][0]
+    obj["environment"] = {"map": "cubemap", "amount": 1.0}  # a perfect mirror, as the listing draws it
+    # mapa, the listing's samplerCube, takes the same folder of six faces as the built-in.
+    book = _with_program(table, {"vertex": "book:listing-8.1", "fragment": "book:listing-8.1",
+                                 "uniforms": {"mapa": "cubemap"}}, ("environment",))
+    from ..render import render_scene
+    from ..scene import build_scene
+    images = [render_scene(build_scene(t, path), 112, 112) for t in (book, table)]
+    return tile(images, ["book:listing-8.1", "built-in environment"])
+
+
+@entry("listing-8.4-program", "The 3D texture read of section 8.3 (Listing 8.4's volume) as a program file "
+       "(book:listing-8.4) beside the built-in solid texture", spec=("C13.5", "C8.3"), chapter=8,
+       source="Listing 8.4, section 8.3")
+def listing_8_4_program() -> np.ndarray:
+    import tomllib
+    from ..passes.solid_texture import NOISE_OCTAVES, NOISE_SCALE
+    from ..render import render_scene
+    from ..scene import build_scene
+    from ..textures import Texture3D, noise_texture3d
+    path = scene_path("ch8_solid.toml")
+    with open(path, "rb") as f:
+        table = tomllib.load(f)
+    s1, s2 = 2.0, 1.2
+    obj = table["objects"][0]
+    obj["material"]["shading"] = "gouraud"  # the listing lights per vertex (Listing 5.2)
+    obj["solid_texture"] = {"kind": "noise", "s1": s1, "s2": s2, "colors": [[0, 0, 0], [1, 1, 1]]}
+    # madera: the volume the built-in reads (64³, seed 0), given to the listing as a grey RGB Texture3D
+    # (the listing multiplies the colour by the texel's three channels).
+    noise = np.asarray(noise_texture3d(64, seed=0, scale=NOISE_SCALE, octaves=NOISE_OCTAVES, tileable=True))
+    grey = noise.reshape(noise.shape[:3])
+    volume = Texture3D(np.stack([grey, grey, grey], axis=-1))
+    book = _with_program(table, {"vertex": "book:listing-8.4", "fragment": "book:listing-8.4",
+                                 "uniforms": {"madera": volume, "S1": s1, "S2": s2}}, ("solid_texture",))
+    images = [render_scene(build_scene(t, path), 112, 112) for t in (book, table)]
+    return tile(images, ["book:listing-8.4", "built-in solid texture"])

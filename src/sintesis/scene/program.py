@@ -139,6 +139,9 @@ class Program(Tracked):
                 known = ", ".join(ATTRIBUTES)
                 raise SceneError(f"{self.label}: vertex input {name!r} is not one sintesis feeds (it feeds {known})")
         self.values = {k: _uniform_value(self, k, v, resolve) for k, v in (self.uniforms or {}).items()}
+        # The images, cube-map folders and volumes named by file (watched like the GLSL files).
+        self.texture_files = [resolve(str(v)) for k, v in (self.uniforms or {}).items()
+                              if self.values[k][0] == "texture" and isinstance(v, (str, Path))]
 
     @property
     def label(self) -> str:
@@ -146,11 +149,12 @@ class Program(Tracked):
 
     @property
     def files(self) -> list[Path]:
-        """Every GLSL file the program reads, includes too (what a file watcher watches)."""
+        """Every file the program reads: GLSL files with their includes, and its textures' files
+        (what a file watcher watches)."""
         out: list[Path] = []
         for src in self.sources.values():
             out.extend(f for f in src.files if f.is_file())
-        return list(dict.fromkeys(out))
+        return list(dict.fromkeys(out + self.texture_files))
 
     def attributes_needed(self) -> dict[str, str]:
         """Vertex input name → the mesh attribute it reads."""
@@ -234,9 +238,10 @@ def _uniform_value(program: Program, name: str, v: Any, resolve) -> tuple[str, A
                          "give your own uniform another name")
     glsl_type, length = program.declared[name]
     if glsl_type.startswith(("sampler", "isampler", "usampler")):
-        if glsl_type not in ("sampler2D", "isampler2D", "usampler2D"):
-            raise SceneError(f"{label}: a {glsl_type} takes no value from a scene file; only sampler2D does")
-        return "texture", _texture(v, label, resolve)
+        kind = glsl_type.lstrip("iu")
+        if kind not in TEXTURE_KINDS:
+            raise SceneError(f"{label}: a {glsl_type} takes no value; sampler2D, samplerCube and sampler3D do")
+        return "texture", TEXTURE_KINDS[kind][1](v, label, resolve)
     size = _components(glsl_type)
     if size is None:
         raise SceneError(f"{label}: uniforms of type {glsl_type} take no value from a scene file")
@@ -279,14 +284,67 @@ def _texture(v: Any, label: str, resolve):
     from ..textures.texture import Texture2D, load_texture
     if isinstance(v, Texture2D):
         return v
-    if isinstance(v, np.ndarray):
+    if isinstance(v, np.ndarray) and v.ndim in (2, 3):
         return Texture2D(v, filter="linear")
-    if isinstance(v, str):
-        path = resolve(v)
+    if isinstance(v, (str, Path)):
+        path = resolve(str(v))
         if not path.is_file():
-            raise SceneError(f"{label}: no such image file {v!r}")
+            raise SceneError(f"{label}: no such image file {str(v)!r}")
         return load_texture(path, filter="linear")
-    raise SceneError(f"{label}: a sampler2D takes an image file, got {v!r}")
+    raise SceneError(f"{label}: a sampler2D takes an image file, got {_short(v)}")
+
+
+def _cube_map(v: Any, label: str, resolve):
+    from ..errors import SintesisError
+    from ..textures.cubemap import CubeMap, load_cubemap
+    if isinstance(v, CubeMap):
+        return v
+    if isinstance(v, (str, Path)):
+        path = resolve(str(v))
+        if not path.is_dir():
+            raise SceneError(f"{label}: a samplerCube takes a folder of six face images; no such folder {str(v)!r}")
+        try:
+            return load_cubemap(path)
+        except SintesisError as exc:
+            raise SceneError(f"{label}: {exc}") from None
+    raise SceneError(f"{label}: a samplerCube takes a folder of six face images, got {_short(v)}")
+
+
+def _volume(v: Any, label: str, resolve):
+    from ..textures.texture import Texture3D
+    if isinstance(v, Texture3D):
+        return v
+    if isinstance(v, (str, Path)):
+        path = resolve(str(v))
+        if path.suffix.lower() != ".npy" or not path.is_file():
+            raise SceneError(f"{label}: a sampler3D takes a .npy file of shape (depth, height, width[, channels]); "
+                             f"no such file {str(v)!r}")
+        try:
+            v = np.load(path, allow_pickle=False)
+        except (OSError, ValueError) as exc:
+            raise SceneError(f"{label}: {path.name}: not a readable .npy array ({exc})") from None
+    if isinstance(v, np.ndarray) and v.ndim in (3, 4):
+        try:
+            return Texture3D(v, filter="linear", name=label)
+        except (ValueError, TypeError) as exc:
+            raise SceneError(f"{label}: {exc}") from None
+    raise SceneError(f"{label}: a sampler3D takes a .npy file or an array of shape (depth, height, width[, "
+                     f"channels]), got {_short(v)}")
+
+
+def _short(v: Any) -> str:
+    if isinstance(v, np.ndarray):
+        return f"an array of shape {v.shape}"
+    text = repr(v)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+#: What each sampler type takes: GLSL type → (what, loader).
+TEXTURE_KINDS: dict[str, tuple[str, Callable]] = {
+    "sampler2D": ("an image file (or, in Python, an array or Texture2D)", _texture),
+    "samplerCube": ("a folder of six face images (or a CubeMap)", _cube_map),
+    "sampler3D": ("a .npy file of shape (depth, height, width[, channels]) (or an array or Texture3D)", _volume),
+}
 
 
 __all__ = ["Program", "ATTRIBUTES", "BUILTIN_UNIFORMS", "book_program_names"]
