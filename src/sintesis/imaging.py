@@ -23,7 +23,8 @@ at most N pixels a side.
 Functions: :func:`brightness`, :func:`negative`, :func:`grayscale`,
 :func:`blend`, :func:`difference`, :func:`convolve`, :func:`flip`,
 :func:`scale`, :func:`swirl`, :func:`warp`, :func:`morph`,
-:func:`morph_frames`, :func:`fxaa`, :func:`chain`, :func:`apply_post`,
+:func:`morph_frames`, :func:`fxaa`, :func:`shader` (the reader's own fragment shader),
+:func:`chain`, :func:`apply_post`,
 :func:`draw_lines`, :func:`draw_triangles`, :func:`read_framebuffer`,
 :func:`save_framebuffer` (Listing 9.4); kernels :data:`PRESETS`,
 :func:`parse_kernel`; chain steps :func:`make_pass`, :func:`parse_step`.
@@ -47,11 +48,14 @@ from .passes.image.convolution import PRESETS, Convolution, as_kernel, even_note
 from .passes.image.core import Pass
 from .passes.image.geometric import (Flip, Morph, Scale, Swirl, Warp, load_displacement, load_pairs, parse_grid,
                                      ripple)
+from .passes.image.user_glsl import parse_assignment
+from .passes.image.user_shader import UserShader
 
 __all__ = [
     "brightness", "negative", "grayscale", "blend", "difference", "convolve", "flip", "scale", "swirl",
-    "warp", "morph", "morph_frames", "fxaa", "chain", "apply_post", "draw_lines", "draw_triangles",
-    "query_samples", "read_framebuffer", "save_framebuffer", "PRESETS", "GREY_WEIGHTS", "parse_kernel", "as_kernel", "even_note", "separate", "make_pass",
+    "warp", "morph", "morph_frames", "fxaa", "shader", "UserShader", "chain", "apply_post", "draw_lines",
+    "draw_triangles", "query_samples", "read_framebuffer", "save_framebuffer", "PRESETS", "GREY_WEIGHTS",
+    "parse_kernel", "as_kernel", "even_note", "separate", "make_pass",
     "parse_step", "EFFECTS", "load_displacement", "load_pairs", "parse_grid", "ripple", "Pass",
 ]
 
@@ -236,6 +240,42 @@ def fxaa(image, *, tile: int | None = None) -> np.ndarray:
     return _run([image], [Fxaa()], tile)
 
 
+def shader(image, fragment, second=None, *, uniforms: dict | None = None, wrap: str = "clamp",
+           filter: str = "nearest", tile: int | None = None, **values) -> np.ndarray:
+    """The reader's own fragment shader over ``image`` (and ``second``), e.g. Listing 9.1::
+
+        imaging.shader(img, "book:listing-9.1", alfa=1.6)
+        imaging.shader(a, "book:listing-9.2", b, alfa=0.33)
+        imaging.shader(img, "mine.frag.glsl", tint=(1, 0.5, 0))
+
+    ``fragment`` is a GLSL file, ``book:listing-9.N``, GLSL source text or a :class:`UserShader`; the
+    keywords are its uniforms' values (``uniforms={...}`` for one named like
+    a keyword here). sintesis gives the shader ``imagen``/``imagenA``,
+    ``imagenB``, ``coordenadaTextura``, ``color`` and the other names of
+    :mod:`sintesis.passes.image.user_glsl`. ``wrap`` is what is read beyond the
+    border, ``filter`` how (nearest or linear). An image larger than the GL
+    texture limit is refused: the shader may read anywhere, so it is not cut
+    into tiles.
+    """
+    if isinstance(fragment, UserShader):  # made already (the command line checks it before reading images)
+        if uniforms or values:
+            raise ParameterError("shader: give the uniforms' values to the UserShader, not again here")
+        p = fragment
+    else:
+        p = UserShader(fragment, {**(uniforms or {}), **values}, wrap, filter)
+    images = [image] if second is None else [image, second]
+    if p.inputs != len(images):
+        raise ParameterError(_inputs_line(p, len(images)))
+    return _run(images, [p], tile)
+
+
+def _inputs_line(p: UserShader, given: int) -> str:
+    if p.inputs == 2:
+        return (f"{p.label} reads two images ({', '.join(p.samplers)}): give a second image")
+    return (f"{p.label} reads one image (a second one is read through imagenB or image_b, "
+            f"which it does not declare): give one image")
+
+
 # --------------------------------------------------------------------------- chains
 
 def _as_bool(v) -> bool:
@@ -277,11 +317,21 @@ def make_pass(step) -> Pass:
     (``"brightness:1.6"``, ``"convolve:edges:mirror"``, ``"swirl:3:radius=0.4"``),
     a tuple ``(name, *args[, {keyword: value}])`` or a dict
     ``{"effect": name, keyword: value, …}`` (a scene file's ``post`` entry).
+    The reader's fragment shader: ``"shader:FILE[:NAME=VALUE…]"``,
+    ``("shader", FILE, {NAME: value})`` or ``{"shader": FILE, "uniforms":
+    {NAME: value}}`` (with optional ``"wrap"`` and ``"filter"``).
     """
     if isinstance(step, Pass):
         return step
     if isinstance(step, str):
         return parse_step(step)
+    if isinstance(step, dict) and "shader" in step:  # post = [{ shader = "fx.frag", uniforms = { alfa = 0.5 } }]
+        extra = sorted(set(step) - set(SHADER_KEYS))
+        if extra:
+            raise ParameterError(f"post-processing step {{shader = {step['shader']!r}}}: unknown key "
+                                 f"{extra[0]!r} (expected {', '.join(SHADER_KEYS)})")
+        return UserShader(step["shader"], step.get("uniforms") or {}, step.get("wrap", "clamp"),
+                          step.get("filter", "nearest"))
     if isinstance(step, dict):  # a scene file's post list: {effect = "convolve", kernel = "edges"}
         params = dict(step)
         name = params.pop("effect", None) or params.pop("name", None)
@@ -293,8 +343,13 @@ def make_pass(step) -> Pass:
         name = ALIASES.get(step[0], step[0])
         args = list(step[1:])
         kwargs = args.pop() if args and isinstance(args[-1], dict) else {}
+        if name == "shader":
+            if len(args) != 1:
+                raise ParameterError("chain step shader: expected (\"shader\", FILE[, {NAME: value}])")
+            return UserShader(args[0], kwargs)
         if name not in EFFECTS:
-            raise ParameterError(f"chain step {step[0]!r}: unknown effect (expected one of {', '.join(EFFECTS)})")
+            raise ParameterError(f"chain step {step[0]!r}: unknown effect (expected one of {', '.join(EFFECTS)}, "
+                                 "or shader)")
         cls, params = EFFECTS[name]
         if name == "warp" and args and isinstance(args[0], str) and args[0] != "ripple":
             disp, grid = load_displacement(args[0], parse_grid(args[1]) if len(args) > 1 else kwargs.get("grid"))
@@ -309,11 +364,15 @@ def make_pass(step) -> Pass:
 
 
 def parse_step(text: str) -> Pass:
-    """``"name[:value[:value…]]"``, values positional or ``key=value`` (see :data:`EFFECTS`)."""
+    """``"name[:value[:value…]]"``, values positional or ``key=value`` (see :data:`EFFECTS`);
+    ``"shader:FILE[:NAME=VALUE…]"`` for the reader's fragment shader (FILE may be ``book:listing-9.1``)."""
     name, *values = text.strip().split(":")
+    if name == "shader":
+        return _shader_step(text, values)
     name = ALIASES.get(name, name)
     if name not in EFFECTS:
-        raise ParameterError(f"chain step {text!r}: unknown effect {name!r} (expected one of {', '.join(EFFECTS)})")
+        raise ParameterError(f"chain step {text!r}: unknown effect {name!r} (expected one of "
+                             f"{', '.join(EFFECTS)}, or shader:FILE)")
     cls, params = EFFECTS[name]
     convert = dict(params)
     args, kwargs = [], {}
@@ -339,6 +398,18 @@ def parse_step(text: str) -> Pass:
         else:
             args.append(value)
     return make_pass((name, *args, kwargs))
+
+
+SHADER_KEYS = ("shader", "uniforms", "wrap", "filter")
+
+
+def _shader_step(text: str, values: list[str]) -> UserShader:
+    if values[:1] == ["book"] and len(values) > 1:  # book:listing-9.1 is one name
+        values = [f"book:{values[1]}", *values[2:]]
+    if not values or not values[0].strip():
+        raise ParameterError(f"chain step {text!r}: expected shader:FILE[:NAME=VALUE…]")
+    uniforms = dict(parse_assignment(v, f"chain step {text!r}:") for v in values[1:])
+    return UserShader(values[0], uniforms)
 
 
 def chain(image, steps: Sequence, *, tile: int | None = None) -> np.ndarray:
@@ -393,8 +464,15 @@ def save_framebuffer(framebuffer, path) -> Path:
     return write_image(path, read_framebuffer(framebuffer, 3))
 
 
-def apply_post(image_or_texture, effects: Sequence) -> np.ndarray | Texture:
+def _at_time(p: UserShader, time: float) -> UserShader:
+    p.time = float(time)
+    return p
+
+
+def apply_post(image_or_texture, effects: Sequence, time: float = 0.0) -> np.ndarray | Texture:
     """Post-processing for a rendered frame: ``effects`` as in :func:`chain` (e.g. ``["fxaa"]``).
+
+    ``time`` is the frame's: a reader's shader step that declares ``time`` (or ``tiempo``) gets it.
 
     A numpy image gives a numpy image. A GL texture (a renderer's
     resolved colour, ``RenderTarget.texture()``) is processed on the GPU
@@ -406,6 +484,9 @@ def apply_post(image_or_texture, effects: Sequence) -> np.ndarray | Texture:
     passes = [make_pass(s) for s in effects]
     if not passes:
         return image_or_texture
+    if time:
+        import copy
+        passes = [_at_time(copy.copy(p), time) if isinstance(p, UserShader) else p for p in passes]
     if isinstance(image_or_texture, Texture):
         return texture_chain(image_or_texture, passes)
     return chain(image_or_texture, passes)

@@ -6,6 +6,7 @@
     sintesis image convolve --preset edges --wrap mirror in.png -o out.png
     sintesis image chain in.png -o out.png grayscale convolve:edges brightness:1.6
     sintesis image morph a.png b.png --frames 30 -o morph.mp4
+    sintesis image shader book:listing-9.2 a.png b.png -o out.png --set alfa=0.33
 
 Outputs are written to a temporary name and renamed when complete, so a
 failed run leaves no output file.
@@ -95,11 +96,35 @@ def add_parser(sub) -> None:
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
     e = effects.add_parser("fxaa", help="fast approximate antialiasing of a finished image (section 9.3)")
     _io(e)
+    e = effects.add_parser("shader", help="run your own fragment shader over one or two images (Listings 9.1–9.3)",
+                           description="Run a fragment shader over one or two images. It reads the first image "
+                                       "as imagen (or imagenA, image), the second as imagenB (or image_b), the "
+                                       "pixel's texture coordinate as coordenadaTextura (or v_texcoord), or the "
+                                       "pixel's colour as `in vec4 color` (Listing 9.1); texel_size, image_size, "
+                                       "time and desplazamiento (vec2[k*k], the k×k neighbourhood's offsets) are "
+                                       "filled by sintesis. #version may be left out; #include finds files beside "
+                                       "the shader and sintesis's shared GLSL.")
+    e.add_argument("fragment", metavar="FRAG", help="a .glsl file, or book:listing-9.1 (…9.2, 9.3)")
+    e.add_argument("input", metavar="INPUT", help="image file")
+    e.add_argument("input2", metavar="INPUT2", nargs="?", default=None,
+                   help="second image, the same size (for a shader that declares imagenB)")
+    e.add_argument("-o", "--output", required=True, help="output image file (written atomically)")
+    e.add_argument("--set", dest="values", action="append", default=[], metavar="NAME=VALUE",
+                   help="a uniform's value: a number, true/false, or comma-separated numbers for vectors, "
+                        "matrices (row by row) and arrays; blur, sharpen or edges for a float[9] "
+                        "(repeat for several uniforms)")
+    e.add_argument("--wrap", choices=["clamp", "repeat", "mirror"], default="clamp",
+                   help="what the shader reads beyond the border (default clamp: the nearest edge pixel)")
+    e.add_argument("--filter", choices=["nearest", "linear"], default="nearest",
+                   help="how the images are sampled between texel centres (default nearest)")
+    e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+
     e = effects.add_parser("chain", help="several effects in one go: one upload, ping-pong passes, one download",
                            description="Steps are NAME[:VALUE[:VALUE…]] (values may be key=value): "
                                        "brightness:1.6, negative, grayscale[:rec709], "
                                        "convolve:PRESET|KERNEL[:WRAP[:normalize]], flip:horizontal|vertical, "
-                                       "scale:FACTOR, swirl:ANGLE[:RADIUS], warp[:ripple|FILE[:GRID]], fxaa.")
+                                       "scale:FACTOR, swirl:ANGLE[:RADIUS], warp[:ripple|FILE[:GRID]], fxaa, "
+                                       "shader:FILE[:NAME=VALUE…] (your fragment shader, FILE or book:listing-9.N).")
     e.add_argument("input", help="image file")
     e.add_argument("-o", "--output", required=True, help="output image file")
     e.add_argument("steps", nargs="+", metavar="STEP", help="effects in order")
@@ -135,6 +160,10 @@ def run(args) -> int:
         pairs = imaging.load_pairs(args.pairs) if args.pairs else None
         frames = imaging.morph_frames(a, b, args.frames, args.grid, displacement, pairs, tile=tile)
         write_frames(args.output, frames, args.fps)
+        return 0
+
+    if effect == "shader":
+        run_shader(args, tile)
         return 0
 
     if effect in ("blend", "difference"):
@@ -177,6 +206,25 @@ def run(args) -> int:
         raise ParameterError(f"unknown effect {effect!r}")
     write_image(args.output, out)
     return 0
+
+
+def run_shader(args, tile: int | None) -> None:
+    """``sintesis image shader``: the shader is checked (file, includes, --set values) before any image is read."""
+    from .. import imaging
+    from ..errors import ParameterError
+    from ..images import read_image, write_image
+    from ..passes.image.user_glsl import parse_assignment
+
+    values = dict(parse_assignment(v) for v in args.values)
+    p = imaging.UserShader(args.fragment, values, args.wrap, args.filter)
+    given = 1 if args.input2 is None else 2
+    if p.inputs == 2 and given == 1:
+        raise ParameterError(f"{p.label} reads two images ({', '.join(p.samplers)}): give INPUT2")
+    if p.inputs == 1 and given == 2:
+        raise ParameterError(f"{p.label} reads one image (it declares no imagenB or image_b): drop INPUT2")
+    images = [read_image(args.input)] + ([read_image(args.input2)] if given == 2 else [])
+    out = imaging.shader(images[0], p, *images[1:], tile=tile)
+    write_image(args.output, out)
 
 
 def write_frames(output: str | Path, frames, fps: float = 15.0) -> None:

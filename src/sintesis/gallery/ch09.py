@@ -154,3 +154,41 @@ def morph_sheet() -> np.ndarray:
     pairs = np.array([[38, 21, 34, 38], [47, 21, 64, 36], [42, 29, 50, 66]], dtype=np.float64)
     frames = list(imaging.morph_frames(a, b, 5, (12, 12), pairs=pairs))
     return tile(frames, [f"t = {k / 4:.2f}" for k in range(5)])
+
+
+# --------------------------------------------------------------------------- the book's listings as shader files
+# Listings 9.1–9.3 as printed (shaders/book/), run through `sintesis image shader` / imaging.shader,
+# beside sintesis's own effect: the two give the same pixels (tests/gl/test_image_user_shader.py).
+
+@entry("listing-9.1-program", "Listing 9.1 as a shader file (alfa = 1.6) beside the built-in brightness",
+       spec=("C13.5", "C9.1"), chapter=9, source="Listing 9.1")
+def listing_9_1_program() -> np.ndarray:
+    from .. import imaging
+    a = photo("chelsea")
+    return tile([a, imaging.shader(a, "book:listing-9.1", alfa=1.6), imaging.brightness(a, 1.6)],
+                ["original", "book:listing-9.1", "built-in brightness"])
+
+
+@entry("listing-9.2-program", "Listing 9.2 as a shader file (alfa = 0.33) beside the built-in blend",
+       spec=("C13.5", "C9.1"), chapter=9, source="Listing 9.2")
+def listing_9_2_program() -> np.ndarray:
+    from .. import imaging
+    a = photo("chelsea")
+    b = imaging.swirl(photo("astronaut"), 3.0, 0.5)  # the two images of Figure 9.3
+    return tile([imaging.shader(a, "book:listing-9.2", b, alfa=0.33), imaging.blend(a, b, 0.33)],
+                ["book:listing-9.2", "built-in blend"])
+
+
+@entry("listing-9.3-program", "Listing 9.3 as a shader file (Table 9.1's filters) beside the built-in convolution",
+       spec=("C13.5", "C9.2"), chapter=9, source="Listing 9.3")
+def listing_9_3_program() -> np.ndarray:
+    from .. import imaging
+    a = photo("astronaut")
+    # Edges of the greyscale image, brightened to be seen, as in table-9.1: the shader is a chain step.
+    mine = [imaging.shader(a, "book:listing-9.3", filtro="blur"),
+            imaging.shader(a, "book:listing-9.3", filtro="sharpen"),
+            imaging.chain(a, ["grayscale", "shader:book:listing-9.3:filtro=edges", ("brightness", 3.0)])]
+    builtin = [imaging.convolve(a, "blur"), imaging.convolve(a, "sharpen"),
+               imaging.chain(a, ["grayscale", ("convolve", "edges"), ("brightness", 3.0)])]
+    return tile(mine + builtin, ["9.3 blur", "9.3 sharpen", "9.3 edges x 3", "built-in blur", "built-in sharpen",
+                                 "built-in edges x 3"], cols=3)

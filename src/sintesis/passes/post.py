@@ -17,9 +17,9 @@ class PostProcessing(Technique):
     def active(self, scene) -> bool:
         return bool(scene.post)
 
-    def process(self, renderer, texture, scene):
+    def process(self, renderer, texture, scene, time: float = 0.0):
         from ..imaging import apply_post  # the image passes load only for scenes that use them
-        return apply_post(texture, scene.post)
+        return apply_post(texture, scene.post, time=time)
 
 
 POST_PROCESSING = PostProcessing()

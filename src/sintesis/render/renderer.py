@@ -145,7 +145,7 @@ class Renderer:
             texture = self.target.top_down_texture()
             out = texture
             for t in post:
-                nxt = t.process(self, out, scene)
+                nxt = t.process(self, out, scene, time)
                 if out is not texture and nxt is not out:
                     out.release()
                 out = nxt
@@ -163,9 +163,11 @@ class Renderer:
         target = target or self.target
         frames = self.frames(scene, time, overrides, camera, target)
         target.clear(tuple(scene.background) + (1.0,))
-        for frame in frames:
-            self.draw_frame(frame)
-        self.ctx.scissor = None
+        try:
+            for frame in frames:
+                self.draw_frame(frame)
+        finally:
+            self.ctx.scissor = None  # also after a failed draw (a program that does not compile)
         return frames
 
     def frames(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
@@ -305,6 +307,8 @@ class Renderer:
             bind_own_uniforms(self, prog, user, frame)
             for k, v in frame.uniforms.items():
                 prog.set_if_present(k, v)
+            if frame.defines.get("CLIP_PLANE") and not user.writes_clip_distance:
+                state.setdefault("clip_distance", False)  # a program that writes no gl_ClipDistance is not clipped
         else:
             prog.set_if_present("model", model)
             prog.set_if_present("normal_matrix", T.normal_matrix(frame.view @ model))

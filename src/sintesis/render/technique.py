@@ -55,8 +55,8 @@ class Technique:
     def draw(self, renderer, frame, items: list) -> None:
         """TRANSPARENT: draw the frame's transparent ``items`` after the opaque ones."""
 
-    def process(self, renderer, texture, scene):
-        """POST: the finished frame's colour texture → a new texture (the caller releases it)."""
+    def process(self, renderer, texture, scene, time: float = 0.0):
+        """POST: the finished frame's colour texture (at ``time``) → a new texture (the caller releases it)."""
         return texture
 
     # --- material features -----------------------------------------------------------------

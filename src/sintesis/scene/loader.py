@@ -343,6 +343,7 @@ class _Builder:
                 if not path.is_file():
                     raise SceneError(f"{self.path}: {self.where}shader: no such GLSL file {step['shader']!r}")
                 scene.post[i] = {**step, "shader": str(path)}
+                self.files.append(path)
             elif isinstance(step, str) and step.startswith("shader:"):
                 ref, sep, rest = step[len("shader:"):].partition(":")
                 if ref and not ref.startswith("book"):
@@ -350,6 +351,7 @@ class _Builder:
                     if not path.is_file():
                         raise SceneError(f"{self.path}: {self.where}no such GLSL file {ref!r}")
                     scene.post[i] = f"shader:{path}{sep}{rest}"
+                    self.files.append(path)
         self.where = ""
 
     def material(self, o: ObjectSection) -> Material:

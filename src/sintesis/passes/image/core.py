@@ -29,6 +29,7 @@ from ...gl.target import unbind_before_delete
 SWIZZLE = {1: "RRR1", 2: "RRRG", 3: "RGB1", 4: "RGBA"}
 GL_DTYPE = {np.dtype(np.uint8): "f1", np.dtype(np.float32): "f4"}
 NP_DTYPE = {"f1": np.uint8, "f2": np.float16, "f4": np.float32}
+USER_PROGRAMS = 32  # readers' programs kept compiled per context (a shader being edited makes many)
 
 
 class ImageGL:
@@ -41,14 +42,25 @@ class ImageGL:
         info = ctx.info
         self.limit = int(min(info["GL_MAX_TEXTURE_SIZE"], *info["GL_MAX_VIEWPORT_DIMS"]))
         self.max_uniform_vectors = int(info.get("GL_MAX_FRAGMENT_UNIFORM_VECTORS", 256))
+        # Readers' shaders (user_shader.py), by their text: an edited file compiles anew.
+        self.user_programs: dict[tuple, Program] = {}
 
     def program(self, name: str, defines: dict | None = None) -> Program:
         """``shaders/image/<name>.frag.glsl`` with its own ``.vert.glsl`` or the shared full-screen
         one, compiled once per set of defines."""
         return self.shaders.get(f"image/{name}", defines)
 
+    def keep_user_program(self, key: tuple, program: Program) -> None:
+        """Cache a reader's program; the oldest goes when there are more than USER_PROGRAMS."""
+        self.user_programs[key] = program
+        while len(self.user_programs) > USER_PROGRAMS:
+            self.user_programs.pop(next(iter(self.user_programs))).release()
+
     def release(self) -> None:
         self.triangle.release()
+        for p in self.user_programs.values():
+            p.release()
+        self.user_programs.clear()
         self.shaders.release()
 
 
