@@ -326,3 +326,43 @@ def test_a_sampler_3d_takes_a_volume_listing_8_4(tmp_path):
     book["programs"]["p"]["uniforms"]["madera"] = "flat.npy"
     with pytest.raises(SceneError, match=r"uniforms\.madera: .*\(4, 4\)"):
         build_scene(book, tmp_path / "s.toml")
+
+
+RECEIVE_VERT = """
+in vec3 in_position;
+uniform mat4 projection, view, model;
+out vec3 eye_position;
+void main() { vec4 p = view * model * vec4(in_position, 1.0); eye_position = p.xyz; gl_Position = projection * p; }
+"""
+RECEIVE_FRAG = """
+#include "common/phong.glsl"
+#include "passes/shadow_sampling.glsl"
+in vec3 eye_position;
+out vec4 c;
+void main() {
+#ifdef SHADOW_MAP
+    c = vec4(vec3(shadow_visibility(eye_position)), 1.0);
+#else
+    c = vec4(1.0, 0.0, 0.0, 1.0);
+#endif
+}
+"""
+
+
+def test_a_readers_program_can_receive_the_shadow_map_itself(tmp_path):
+    """The frame's SHADOW_MAP define and shadow uniforms reach a reader's program: with
+    passes/shadow_sampling.glsl it finds the same shadowed pixels as the built-in floor."""
+    write(tmp_path, {"receive.vert": RECEIVE_VERT, "receive.frag": RECEIVE_FRAG})
+    box = {"name": "box", "mesh": "cube", "material": {"color": [1, 1, 1]}, "transform": [{"translate": [0, 1.5, 0]}]}
+    builtin = shadow_scene(box)
+    user = shadow_scene(box)
+    user["programs"] = {"receive": {"vertex": "receive.vert", "fragment": "receive.frag"}}
+    user["objects"][0]["program"] = "receive"
+    with Renderer(64, 64) as r:
+        a = r.render(build_scene(user, tmp_path / "a.toml"))[..., :3].astype(int)
+        b = r.render(build_scene(builtin, tmp_path / "b.toml"))[..., 0].astype(int)
+    floor_shadow = a[..., 0] < 128  # visibility below one half (red would mean no SHADOW_MAP define)
+    assert (a[..., 0] > 200).sum() > 1000 and not ((a[..., 0] > 200) & (a[..., 1] < 50)).any()
+    builtin_shadow = b < (60 + 191) / 2  # between the ambient-only and the lit floor
+    assert builtin_shadow.sum() > 30
+    assert (floor_shadow != builtin_shadow).sum() <= 0.1 * builtin_shadow.sum() + 4

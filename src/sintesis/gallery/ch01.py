@@ -38,3 +38,13 @@ def listing_1_2_program() -> np.ndarray:
     table["objects"][0]["program"] = "book:listing-1.2"
     book = render_scene(build_scene(table, path), 128, 128)
     return tile([book, render_file("listing_1_2.toml", (128, 128))], ["book:listing-1.2", "built-in unlit"])
+
+
+@entry("own-shader-wave", "A reader's own program from a scene file (examples/scenes/own_shader.toml): a vertex "
+       "wave whose amplitude is an expression over time, an image uniform, sintesis's Phong included",
+       spec=("C13.1", "C13.2"), chapter=1, source="Chapter 1 (programming the pipeline)")
+def own_shader_wave() -> np.ndarray:
+    from .compose import tile
+    times = (0.0, 0.5, 1.2)
+    images = [render_file("own_shader.toml", (128, 128), time=t) for t in times]
+    return tile(images, [f"time = {t:g} s" for t in times])

@@ -100,6 +100,9 @@ def bind_builtins(renderer, prog, item, frame, model: np.ndarray) -> None:
     for name in ("shininess", "alfa"):
         prog.set_if_present(name, float(m.shininess))
     prog.set_if_present("alpha", float(m.alpha))
+    for field, value in (("ka", m.ka), ("kd", m.kd), ("ks", m.ks), ("shininess", float(m.shininess))):
+        prog.set_if_present(f"material.{field}", value)  # #include "common/phong.glsl": its Material struct
+    prog.set_if_present("orthographic", frame.camera.projection == "ortho")
     n = prog.size_of("color")
     if n:
         prog["color"] = _vec((*m.color, m.alpha), n)

@@ -70,6 +70,9 @@ BUILTIN_UNIFORMS: dict[str, tuple[tuple[str, ...], str]] = {
     "La": (("vec3", "vec4"), "the first light's ambient colour (vec4: w = 1)"),
     "Ld": (("vec3", "vec4"), "its diffuse colour"),
     "Ls": (("vec3", "vec4"), "its specular colour"),
+    "material": (("Material",), "the material as the struct of common/phong.glsl (ka, kd, ks, shininess), "
+                                "which its phong() function reads"),
+    "orthographic": (("bool",), "the camera is parallel (common/phong.glsl's view_vector)"),
     "light_count": (("int",), "the number of lights (all of them: the Lights block of common/lights.glsl)"),
     "time": (("float",), "the frame's time in seconds"),
     "tiempo": (("float",), "the time under the book's name"),
@@ -142,6 +145,11 @@ class Program(Tracked):
         # The images, cube-map folders and volumes named by file (watched like the GLSL files).
         self.texture_files = [resolve(str(v)) for k, v in (self.uniforms or {}).items()
                               if self.values[k][0] == "texture" and isinstance(v, (str, Path))]
+
+    @property
+    def writes_clip_distance(self) -> bool:
+        """Whether the vertex (or geometry) stage writes ``gl_ClipDistance`` (a mirror's plane clips it)."""
+        return any("gl_ClipDistance" in self.sources[s].text for s in ("vertex", "geometry") if s in self.sources)
 
     @property
     def label(self) -> str:
