@@ -366,3 +366,46 @@ def test_a_readers_program_can_receive_the_shadow_map_itself(tmp_path):
     builtin_shadow = b < (60 + 191) / 2  # between the ambient-only and the lit floor
     assert builtin_shadow.sum() > 30
     assert (floor_shadow != builtin_shadow).sum() <= 0.1 * builtin_shadow.sum() + 4
+
+
+CLIPPED_VERT = """
+#include "passes/clip_plane.glsl"
+in vec3 in_position;
+uniform mat4 projection, view, model;
+void main() {
+    vec4 world = model * vec4(in_position, 1.0);
+    apply_clip_plane(world);  // writes gl_ClipDistance[0] inside a mirror (CLIP_PLANE defined)
+    gl_Position = projection * view * world;
+}
+"""
+
+
+def mirror_scene(box: dict) -> dict:
+    return {"render": {"size": [64, 64], "background": [0, 0, 0]},
+            "camera": {"eye": [0.0, 1.2, 3.5], "target": [0, 0, 0], "fovy": 50},
+            "objects": [{"name": "mirror", "mesh": {"primitive": "plane", "size": 4},
+                         "material": {"color": [0, 0, 0]}}, box],
+            "mirrors": [{"object": "mirror", "alpha": 0.0}]}
+
+
+@pytest.mark.parametrize("vertex", ["rise.vert", "clipped.vert"])
+def test_a_readers_program_is_reflected_in_a_mirror_like_the_builtin(tmp_path, vertex):
+    """A white box drawn by a reader's program shows in a floor mirror where the same box with
+    sintesis's unlit white material does: drawn with the mirrored model matrix (with or without
+    clipping at the mirror's plane, which a box above the floor does not cross)."""
+    write(tmp_path, {"rise.vert": RISE_VERT, "clipped.vert": CLIPPED_VERT, "white.frag": WHITE_FRAG})
+    where = [{"translate": [0, 0.6, 0]}, {"scale": 0.5}]
+    user = mirror_scene({"name": "box", "mesh": "cube", "program": "p", "transform": where})
+    user["programs"] = {"p": {"vertex": vertex, "fragment": "white.frag"}}
+    if vertex == "rise.vert":
+        user["programs"]["p"]["uniforms"] = {"lift": 0.0}
+    builtin = mirror_scene({"name": "box", "mesh": "cube", "material": {"color": [1, 1, 1], "shading": "unlit"},
+                            "transform": where})
+    with Renderer(64, 64) as r:
+        a = r.render(build_scene(user, tmp_path / "a.toml"))[..., 0].astype(int)
+        b = r.render(build_scene(builtin, tmp_path / "b.toml"))[..., 0].astype(int)
+        builtin["mirrors"] = []
+        no_mirror = r.render(build_scene(builtin, tmp_path / "c.toml"))[..., 0].astype(int)
+    reflection = (b > 128) & (no_mirror < 128)
+    assert reflection.sum() > 50  # the mirror shows the box below the floor line
+    assert ((a > 128) != (b > 128)).sum() <= 4
