@@ -9,7 +9,9 @@ folder (``common/phong.glsl``, ``common/noise.glsl``, …), never outside the
 folders it is given; a file over ``GLSL_BYTES`` or an include cycle is one
 error line. :func:`declarations` reads a stage's uniforms and inputs from the
 assembled text, so a scene's values for a reader's program are checked
-against what the program declares before anything is compiled.
+against what the program declares before anything is compiled;
+:func:`active_text` first drops the ``#ifdef``/``#if`` branches the
+program's defines leave out, so only what the compiler sees is checked.
 
 :mod:`sintesis.gl.shaders` compiles what this module assembles.
 """
@@ -26,7 +28,7 @@ from .limits import limit
 
 SHADER_DIR = Path(__file__).resolve().parent / "shaders"
 VERSION = "#version 330 core"
-_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*(?://.*|/\*.*)?$')  # a comment may follow
 _VERSION = re.compile(r"^\s*#\s*version\b")
 MAX_INCLUDE_DEPTH = 16
 
@@ -136,6 +138,90 @@ def map_log(log: str, src: Source, sep: str = " | ") -> str:
                 break
         lines.append(raw.strip())
     return sep.join(l for l in lines if l)
+
+
+_DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*$")
+_DEFINED = re.compile(r"\bdefined\s*(?:\(\s*(\w+)\s*\)|(\w+))")
+
+
+def _condition(expr: str, defines: Mapping[str, str]) -> bool | None:
+    """An ``#if``/``#elif`` condition: True/False, or None when it is more than this reader follows."""
+    import ast
+    text = _DEFINED.sub(lambda m: "1" if (m.group(1) or m.group(2)) in defines else "0", expr)
+
+    def ident(m):
+        v = defines.get(m.group(0), "0")  # the C preprocessor reads an unknown name as 0
+        return v.strip() if re.fullmatch(r"\d+", v.strip()) else "x"  # not an integer macro: give up
+    text = re.sub(r"\b[A-Za-z_]\w*\b", ident, text)
+    text = text.replace("&&", " and ").replace("||", " or ")
+    text = re.sub(r"!(?!=)", " not ", text)
+    try:
+        tree = ast.parse(text, mode="eval")
+    except SyntaxError:
+        return None
+    allowed = (ast.Expression, ast.BoolOp, ast.UnaryOp, ast.BinOp, ast.Compare, ast.Constant, ast.And, ast.Or,
+               ast.Not, ast.USub, ast.UAdd, ast.Add, ast.Sub, ast.Mult, ast.Mod, ast.FloorDiv, ast.Eq, ast.NotEq,
+               ast.Lt, ast.LtE, ast.Gt, ast.GtE)
+    if not all(isinstance(n, allowed) and (not isinstance(n, ast.Constant) or type(n.value) is int)
+               for n in ast.walk(tree)):
+        return None
+    try:
+        return bool(eval(compile(tree, "<#if>", "eval"), {"__builtins__": {}}, {}))
+    except ArithmeticError:
+        return None
+
+
+def active_text(text: str) -> str:
+    """``text`` with the lines that ``#ifdef``/``#ifndef``/``#if``/``#elif``/``#else`` leave out blanked.
+
+    The defines are those the text itself makes (``#define``, ``#undef``; the preprocessor puts the
+    program's defines right after ``#version``). A condition this reader cannot evaluate keeps every
+    branch of its group, so :func:`declarations` of the result never misses a declaration the
+    compiler sees.
+    """
+    defines: dict[str, str] = {}
+    # one entry per open group: [enclosing group active, a branch taken, this branch active, undecidable]
+    stack: list[list] = []
+    out = []
+    for line in text.splitlines():
+        on = not stack or stack[-1][2]
+        m = _DIRECTIVE.match(line)
+        word, rest = (m.group(1), re.sub(r"//.*|/\*.*?\*/", " ", m.group(2)).strip()) if m else ("", "")
+        if word in ("ifdef", "ifndef", "if"):
+            if word == "if":
+                c = _condition(rest, defines)
+            else:
+                c = (rest.split()[0] in defines if rest.split() else None)
+                c = c if word == "ifdef" or c is None else not c
+            stack.append([on, bool(c), on and c is not False, c is None])
+            out.append("")
+            continue
+        if word in ("elif", "else", "endif") and stack:
+            g = stack[-1]
+            if word == "endif":
+                stack.pop()
+            elif g[3]:
+                g[2] = g[0]  # an undecidable group: every branch counts
+            else:
+                c = True if word == "else" else _condition(rest, defines)
+                if c is None:
+                    g[3], g[2] = True, g[0]
+                else:
+                    g[2] = g[0] and not g[1] and c
+                    g[1] = g[1] or c
+            out.append("")
+            continue
+        if not on:
+            out.append("")
+            continue
+        if word == "define" and rest:
+            d = re.match(r"([A-Za-z_]\w*)(\()?\s*(.*)", rest)
+            if d:
+                defines[d.group(1)] = "x" if d.group(2) else d.group(3)  # a function-like macro: no value
+        elif word == "undef" and rest:
+            defines.pop(rest.split()[0], None)
+        out.append(line)
+    return "\n".join(out) + "\n"
 
 
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)

@@ -90,3 +90,26 @@ def listing_12_1_program() -> np.ndarray:
         images = [r.render(book, time=t) for t in times] + [r.render(builtin, time=t) for t in times]
     return tile(images, [f"listing 12.1, {t:g} s" for t in times] + [f"built-in, {t:g} s" for t in times],
                 cols=2)
+
+
+@entry("particles-program", "The particle program of section 12.3 (book:particles: the vertex shader decides unborn, "
+       "alive or dead from tiempo) beside the built-in one, same particles, at two times",
+       spec=("C13.5", "C13.4"), chapter=12, source="Section 12.3")
+def particles_program() -> np.ndarray:
+    from ..render import Renderer
+    from ..scene import build_scene
+    sparks = {"count": 900, "seed": 4, "emitter": {"shape": "disc", "radius": 0.15, "normal": [0, 1, 0]},
+              "birth": {"distribution": "even", "min": 0.0, "max": 1.6}, "lifetime": [1.2, 2.0], "loop": True,
+              "velocity": {"direction": [0, 1, 0], "speed": [1.6, 2.6], "spread": 18}, "gravity": [0, -2.4, 0],
+              "color": [[1.0, 0.9, 0.55, 0.7], [1.0, 0.45, 0.1, 0.5], [0.5, 0.1, 0.05, 0.0]],
+              "size": [0.09, 0.04], "sprite": "soft", "noise": {"strength": 0.15, "speed": 0.5},
+              "render": "point", "blend": "additive"}
+    base = {"render": {"background": [0.03, 0.03, 0.06]}, "camera": {"eye": [0.0, 1.0, 2.9], "target": [0.0, 0.8, 0.0],
+                                                                     "fovy": 45.0}}
+    book = build_scene({**base, "particles": [{**sparks, "vertex": "book:particles", "fragment": "book:particles"}]})
+    builtin = build_scene({**base, "particles": [sparks]})
+    times = (0.6, 2.4)
+    with Renderer(110, 124) as r:
+        images = [r.render(book, time=t) for t in times] + [r.render(builtin, time=t) for t in times]
+    return tile(images, [f"book, {t:g} s" for t in times] + [f"built-in, {t:g} s" for t in times],
+                cols=2)

@@ -15,6 +15,15 @@ advances it by transform feedback (``particles/simulate``) in fixed steps of
 one partial step, so it does not depend on which frames came before (going
 back in time restarts from 0).
 
+A section may name its own ``vertex``/``fragment`` shader and give its
+``uniforms`` values (read and checked when the scene is loaded, see
+:func:`~sintesis.scene.sections.animation.particle_program`): the pass feeds
+that program the same buffers under the names of
+:data:`~sintesis.scene.sections.animation.PARTICLE_ATTRIBUTES` and the same
+uniforms (:data:`~sintesis.scene.sections.animation.PARTICLE_UNIFORMS`),
+compiles it once per system, and evaluates the section's uniform expressions
+every frame. Its compile errors are one ``file:line: …`` line each.
+
 Python scenes may put :class:`ParticleSystem` objects in
 ``scene.extras["particles"]`` beside or instead of scene-file sections.
 """
@@ -29,9 +38,11 @@ from ..animation.particles import ParticleSystem, plane_basis
 from ..errors import ParameterError
 from ..gl.context import Buffer, VertexArray
 from ..gl.resources import MODES
+from ..gl.shaders import compile_sources
 from ..render.frame import Frame
 from ..render.technique import AFTER, Technique
-from ..scene.sections.animation import MAX_STOPS, PARTICLES as PARTICLES_SECTION, ParticleSection
+from ..scene.sections.animation import (BUILTIN_PROGRAM, MAX_STOPS, PARTICLES as PARTICLES_SECTION, ParticleSection,
+                                        particle_defines, particle_program, uniform_values)
 
 NOISE_UNIT = 0
 SPRITE_UNIT = 1
@@ -39,6 +50,10 @@ NOISE_SIZE = 32
 MAX_STEPS = 2_000_000
 SPRITES = {"square": 0, "round": 1, "soft": 2}
 _FORMATS = {"p0": "3f", "v0": "3f", "birth": "1f", "life": "1f", "tint": "4f", "rand": "4f"}
+# The vertex shader's names for the buffers (the documented PARTICLE_ATTRIBUTES).
+_ATTRIBUTES = {"in_start": "p0", "in_velocity": "v0", "in_birth": "birth", "in_life": "life", "in_tint": "tint",
+               "in_random": "rand"}
+_SIM_POSITION, _SIM_VELOCITY = "in_sim_position", "in_sim_velocity"
 _POINTS, _TRIANGLE_STRIP = MODES["points"], MODES["triangle_strip"]
 
 
@@ -127,22 +142,25 @@ class _Simulation:
 
 def _state_binding(prog, state, instanced: bool):
     attrs = set(prog.attributes)
-    pos, vel = "in_pos" in attrs, "in_vel" in attrs
+    pos, vel = _SIM_POSITION in attrs, _SIM_VELOCITY in attrs
     suffix = "/i" if instanced else ""
     if pos and vel:
-        return (state, "3f 3f" + suffix, "in_pos", "in_vel")
+        return (state, "3f 3f" + suffix, _SIM_POSITION, _SIM_VELOCITY)
     if pos:
-        return (state, "3f 3x4" + suffix, "in_pos")
+        return (state, "3f 3x4" + suffix, _SIM_POSITION)
     if vel:
-        return (state, "3x4 3f" + suffix, "in_vel")
+        return (state, "3x4 3f" + suffix, _SIM_VELOCITY)
     return None
 
 
 class GpuParticles:
     """One system's buffers, textures and vertex arrays; released with the renderer."""
 
-    def __init__(self, renderer, system: ParticleSystem):
+    def __init__(self, renderer, system: ParticleSystem, section: ParticleSection | None = None):
         self.ctx = ctx = renderer.ctx
+        # A reader's program (checked at load) and its uniforms; compiled at the first draw.
+        self.section = section if section is not None and section._program is not None else None
+        self.program = None
         self.system = s = system
         arrays = {"p0": s.position, "v0": s.velocity, "birth": s.birth, "life": s.lifetime, "tint": s.tint,
                   "rand": s.random}
@@ -168,10 +186,10 @@ class GpuParticles:
         suffix = "/i" if instanced else ""
         out = []
         for attr in prog.attributes:
-            name = attr.removeprefix("in_")
-            if name in self.buffers:
+            name = _ATTRIBUTES.get(attr)
+            if name is not None:
                 out.append((self.buffers[name], _FORMATS[name] + suffix, attr))
-            elif name == "corner":
+            elif attr == "in_corner":
                 out.append((self.corners, "2f", attr))
         return out
 
@@ -186,19 +204,23 @@ class GpuParticles:
             v = self.vaos[key] = self.ctx.vertex_array(prog.gl, [c for c in content if c is not None])
         return v
 
+    def _program(self, renderer):
+        s = self.system
+        if self.section is not None:
+            if self.program is None:
+                p = self.section._program
+                self.program = compile_sources(self.ctx, p.sources, p.name, one_per_line=True)
+            return self.program
+        defines = particle_defines(s.render, s.wave is not None, self.sprite_texture is not None, self.sim is not None)
+        return renderer.shaders.get(BUILTIN_PROGRAM, defines)
+
     def draw(self, renderer, frame: Frame) -> None:
         s = self.system
-        defines = {"POINTS" if s.render == "point" else ("QUAD" if s.render == "quad" else "BILLBOARD"): True}
-        if s.wave is not None and s.render == "quad":
-            defines["WAVE"] = True
-        if self.sprite_texture is not None:
-            defines["TEXTURED"] = True
-        state = None
-        if self.sim is not None:
-            defines["SIMULATED"] = True
-            state = self.sim.state_at(renderer, frame.time)
-        prog = renderer.shaders.get("particles/particles", defines)
-        uniforms = dict(view=frame.view, projection=frame.projection, time=float(frame.time),
+        prog = self._program(renderer)
+        state = self.sim.state_at(renderer, frame.time) if self.sim is not None else None
+        view = np.asarray(frame.view, np.float64)
+        uniforms = dict(view=frame.view, camera=frame.view, projection=frame.projection, time=float(frame.time),
+                        tiempo=float(frame.time), camera_right=tuple(view[0, :3]), camera_up=tuple(view[1, :3]),
                         gravity=tuple(s.gravity), loop_life=bool(s.loop), noise=NOISE_UNIT,
                         noise_motion=(s.noise_strength, s.noise_scale, s.noise_speed),
                         color_stops=self.color_stops, color_count=len(s.color_stops), size_stops=self.sizes,
@@ -217,8 +239,10 @@ class GpuParticles:
         if self.sprite_texture is not None:
             self.sprite_texture.use(location=SPRITE_UNIT)
             uniforms["sprite_texture"] = SPRITE_UNIT
+        if self.section is not None:
+            uniforms.update(uniform_values(self.section, frame.env))
         for k, v in uniforms.items():
-            prog.set_if_present(k, v)
+            prog.set_if_present(k, v)  # a uniform the program does not use is not active: skipped
         self.noise.use(location=NOISE_UNIT)
         vao = self._vao(prog, state)
         with renderer.state(depth_write=s.depth_write, blend=s.blend,
@@ -233,6 +257,9 @@ class GpuParticles:
         for v in self.vaos.values():
             v.release()
         self.vaos.clear()
+        if self.program is not None:
+            self.program.release()
+            self.program = None
         if self.sim is not None:
             self.sim.release()
         for b in self.buffers.values():
@@ -259,15 +286,21 @@ def gpu_system(renderer, spec, frame: Frame) -> GpuParticles:
     """The GPU particles for one entry of ``scene.extras["particles"]`` (made on first use)."""
     systems = renderer.technique_state(PARTICLES).systems
     if isinstance(spec, ParticleSection):
-        key = ("section", spec.model_dump_json(), str(_base(frame)))
+        if (spec.vertex is not None or spec.fragment is not None) and spec._program is None:
+            # A section built in Python, not loaded: read its program now, beside the scene's folder.
+            spec = particle_program(spec, lambda ref: (_base(frame) / ref).resolve())
+        digest = spec._program.digest if spec._program is not None else ""
+        key = ("section", spec.model_dump_json(), str(_base(frame)), digest)
     elif isinstance(spec, ParticleSystem):
         key = ("system", id(spec))
     else:
         raise ParameterError(f"particles: expected a [[particles]] section or a ParticleSystem, got {type(spec).__name__}")
     g = systems.get(key)
     if g is None or (key[0] == "system" and g.system is not spec):
-        system = ParticleSystem.from_section(spec, _base(frame)) if isinstance(spec, ParticleSection) else spec
-        g = systems[key] = GpuParticles(renderer, system)
+        if isinstance(spec, ParticleSection):
+            g = systems[key] = GpuParticles(renderer, ParticleSystem.from_section(spec, _base(frame)), spec)
+        else:
+            g = systems[key] = GpuParticles(renderer, spec)
     return g
 
 

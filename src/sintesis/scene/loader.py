@@ -323,10 +323,16 @@ class _Builder:
         if ref.startswith(BOOK_PREFIX):
             key = ("program", ref)
             if key not in self.meshes:
+                from .sections.animation import book_particle_programs
                 name = ref[len(BOOK_PREFIX):]
-                if name not in book_program_names():
+                particles = book_particle_programs()
+                if name in particles:
+                    raise SceneError(f"{self.path}: {self.where}program: {ref!r} is a particle program: give it to "
+                                     f"a [[particles]] section (vertex = {ref!r}, fragment = {ref!r})")
+                objects = [n for n in book_program_names() if n not in particles]
+                if name not in objects:
                     raise SceneError(f"{self.path}: {self.where}program: no book program {ref!r} "
-                                     f"(book programs: {', '.join(book_program_names()) or 'none'})")
+                                     f"(book programs: {', '.join(objects) or 'none'})")
                 self.meshes[key] = self._technique(lambda r, _r: Program(vertex=r, fragment=r, name=r), ref)
             return self.meshes[key]
         own = ", ".join(self.programs) or "none"

@@ -2,9 +2,13 @@
 // the sprite (square, round, soft disc) and an optional texture.
 #include "common/output.glsl"
 
-in vec4 v_color;
-in vec2 v_uv;
-in float v_shade;
+in vec4 v_color;   // colour over life times the tint
+#ifndef POINTS
+in vec2 v_uv;      // the square's corner in [0, 1]² (points use gl_PointCoord)
+#endif
+#ifdef WAVE
+in float v_shade;  // waving flags: brightness of the ripples
+#endif
 
 uniform int sprite;  // 0 square, 1 round, 2 soft
 #ifdef TEXTURED
@@ -20,7 +24,9 @@ void main() {
     vec2 uv = v_uv;
 #endif
     vec4 c = v_color;
+#ifdef WAVE
     c.rgb *= v_shade;
+#endif
     float r = length(uv - 0.5) * 2.0;
     if (sprite == 1 && r > 1.0) discard;
     if (sprite == 2) {

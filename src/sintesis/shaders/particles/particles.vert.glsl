@@ -9,17 +9,17 @@
 // position integrated by simulate.vert.glsl instead of the analytic motion.
 #include "particles/common.glsl"
 
-in vec3 in_p0;      // position at birth
-in vec3 in_v0;      // velocity at birth
-in float in_birth;  // birth time (s)
-in float in_life;   // lifetime (s)
-in vec4 in_tint;    // per-particle colour factor
-in vec4 in_rand;    // four uniform random numbers in [0, 1)
+in vec3 in_start;         // position at birth
+in vec3 in_velocity;      // velocity at birth
+in float in_birth;        // birth time (s)
+in float in_life;         // lifetime (s)
+in vec4 in_tint;          // per-particle colour factor
+in vec4 in_random;        // four uniform random numbers in [0, 1)
 #ifdef SIMULATED
-in vec3 in_pos;     // simulated position at this time
+in vec3 in_sim_position;  // simulated position at this time
 #endif
 #ifndef POINTS
-in vec2 in_corner;  // the square's corner in [-0.5, 0.5]², per vertex
+in vec2 in_corner;        // the square's corner in [-0.5, 0.5]², per vertex
 #endif
 
 uniform mat4 view;
@@ -41,23 +41,33 @@ uniform vec3 quad_normal;
 uniform vec3 wave;           // amplitude (in sizes), frequency (noise cells along the flag), speed
 #endif
 
+// What the fragment stage reads (particles.frag.glsl): a reader's vertex shader drawn with it
+// writes the same, v_uv only for squares and v_shade only for waving flags.
 out vec4 v_color;
-out vec2 v_uv;
-out float v_shade;
+#ifndef POINTS
+out vec2 v_uv;               // the square's corner in [0, 1]²
+#endif
+#ifdef WAVE
+out float v_shade;           // brightness of the ripples
+#endif
 
 #ifdef WAVE
 // Displacement of the flag at "along" (0 at the pole, 1 at the free end): noise read at a
 // coordinate that slides with time, so the ripple travels from the pole outwards.
 float flag_wave(float along) {
-    vec3 c = vec3(along * wave.y - wave.z * time, in_rand.y, in_rand.z);
+    vec3 c = vec3(along * wave.y - wave.z * time, in_random.y, in_random.z);
     return (2.0 * texture(noise, c).r - 1.0) * along;
 }
 #endif
 
 void main() {
     float age = particle_age(time, in_birth, in_life, loop_life);
+#ifndef POINTS
     v_uv = vec2(0.5);
+#endif
+#ifdef WAVE
     v_shade = 1.0;
+#endif
     if (!particle_alive(age, in_life)) {
         // Unborn or dead: outside the clip volume, so the primitive is clipped away.
         v_color = vec4(0.0);
@@ -67,12 +77,12 @@ void main() {
     }
     float f = age / in_life;  // life fraction
 #ifdef SIMULATED
-    vec3 p = in_pos;
+    vec3 p = in_sim_position;
 #else
-    vec3 p = in_p0 + in_v0 * age + 0.5 * gravity * age * age;
+    vec3 p = in_start + in_velocity * age + 0.5 * gravity * age * age;
     if (noise_motion.x != 0.0) {
         // The noise texture, read with the time so as not to read always the same value.
-        vec3 c = in_rand.xyz + in_p0 * noise_motion.y + vec3(0.0, 0.0, noise_motion.z * time);
+        vec3 c = in_random.xyz + in_start * noise_motion.y + vec3(0.0, 0.0, noise_motion.z * time);
         p += noise_motion.x * (2.0 * texture(noise, c).rgb - 1.0) * min(age, 1.0);
     }
 #endif

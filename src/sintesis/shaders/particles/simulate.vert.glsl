@@ -3,13 +3,13 @@
 // and rebirths still follow the global time, as in particles.vert.glsl.
 #include "particles/common.glsl"
 
-in vec3 in_p0;
-in vec3 in_v0;
+in vec3 in_start;
+in vec3 in_velocity;
 in float in_birth;
 in float in_life;
-in vec4 in_rand;
-in vec3 in_pos;  // state at time t
-in vec3 in_vel;
+in vec4 in_random;
+in vec3 in_sim_position;  // state at time t
+in vec3 in_sim_velocity;
 
 uniform float time;        // t, the start of the step
 uniform float dt;          // the step
@@ -29,22 +29,22 @@ out vec3 out_vel;
 void main() {
     float a0 = particle_age(time, in_birth, in_life, loop_life);
     float a1 = particle_age(time + dt, in_birth, in_life, loop_life);
-    vec3 p = in_pos;
-    vec3 v = in_vel;
+    vec3 p = in_sim_position;
+    vec3 v = in_sim_velocity;
     float h = dt;
     if (a1 < 0.0) {                      // not yet born: wait at the emitter
-        p = in_p0;
-        v = in_v0;
+        p = in_start;
+        v = in_velocity;
         h = 0.0;
     } else if (a0 < 0.0 || a1 < a0) {    // born (or born again) during this step
-        p = in_p0;
-        v = in_v0;
+        p = in_start;
+        v = in_velocity;
         h = a1;
     }
     if (h > 0.0) {
         vec3 acc = gravity - drag * v;
         if (noise_motion.x != 0.0) {
-            vec3 c = in_rand.xyz + p * noise_motion.y + vec3(0.0, 0.0, noise_motion.z * time);
+            vec3 c = in_random.xyz + p * noise_motion.y + vec3(0.0, 0.0, noise_motion.z * time);
             acc += noise_motion.x * (2.0 * texture(noise, c).rgb - 1.0);
         }
         v += acc * h;                    // semi-implicit Euler: velocity first
