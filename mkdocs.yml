@@ -92,6 +92,7 @@ nav:
       - 10 Interaction: tutorial/10-interaction.md
       - 11 Curves and surfaces: tutorial/11-curves.md
       - 12 Animation: tutorial/12-animation.md
+      - Write your own shaders: tutorial/shaders.md
   - Book map: book-map.md
   - Gallery: gallery.md
   - Notebooks: notebooks.md

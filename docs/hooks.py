@@ -17,6 +17,9 @@ Macros a page may use, ``{{ name(args) }}`` with Python literal arguments (``\\{
 - ``gallery_chapter(n)``, ``book_items(n)``, ``features(n)`` — a chapter's entries, book items, SPEC rows.
 - ``cli_help("render")`` — a subcommand's ``--help``.
 - ``notebooks()`` — the example notebooks.
+- ``names("uniforms" | "attributes" | "particle_attributes" | "particle_uniforms" | "image")`` — the
+  names sintesis fills in a reader's program, from the code's tables.
+- ``book_listings()`` — the book's listings shipped as GLSL files.
 
 Problems (a missing file, an unknown entry, an undocumented public function, a
 stale book-map row) are logged as warnings, so ``mkdocs build --strict`` fails.
@@ -497,8 +500,67 @@ def m_notebooks(ctx):
     return "\n".join(out)
 
 
+def _table(header: tuple[str, ...], rows) -> str:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(_cell(str(c)) for c in r) + " |" for r in rows]
+    return "\n".join(out) + "\n"
+
+
+def m_names(ctx, which: str):
+    """The names sintesis fills in a reader's program, from the code's own tables (``which``: ``uniforms``,
+    ``attributes``, ``particle_attributes``, ``particle_uniforms``, ``image``)."""
+    if which == "uniforms":
+        from sintesis.scene.program import BUILTIN_UNIFORMS
+        return _table(("name", "type", "what it holds"),
+                      ((f"`{n}`", " or ".join(t), w) for n, (t, w) in BUILTIN_UNIFORMS.items()))
+    if which == "attributes":
+        from sintesis.scene.program import ATTRIBUTES
+        types = {"position": "vec3 (vec4: w = 1)", "normal": "vec3", "texcoord": "vec2", "color": "vec3 or vec4",
+                 "tangent": "vec4 (w: the bitangent's sign)"}
+        by_attr: dict[str, list[str]] = {}
+        for name, attr in ATTRIBUTES.items():
+            by_attr.setdefault(attr, []).append(f"`{name}`")
+        return _table(("names", "type", "the mesh's"), ((", ".join(v), types[a], a) for a, v in by_attr.items()))
+    if which == "particle_attributes":
+        from sintesis.scene.sections.animation import PARTICLE_ATTRIBUTES
+        return _table(("name", "type", "what it holds"), ((f"`{n}`", t, w) for n, (t, w) in PARTICLE_ATTRIBUTES.items()))
+    if which == "particle_uniforms":
+        from sintesis.scene.sections.animation import PARTICLE_UNIFORMS
+        return _table(("name", "type", "what it holds"),
+                      ((f"`{n}`", f"{t}[{k}]" if k else t, w) for n, (t, k, w) in PARTICLE_UNIFORMS.items()))
+    if which == "image":
+        from sintesis.passes.image.user_glsl import BUILTINS, INPUTS, OFFSETS, SAMPLERS
+        rows = [(f"`{n}`", "sampler2D", "the first input image" if i == 0 else "the second input image")
+                for n, i in SAMPLERS.items()]
+        rows += [(f"`{n}`", f"in {t}", "this pixel's centre in [0, 1]² (t = 0 the top row)" if t == "vec2"
+                  else "this pixel of the first image (Listing 9.1)") for n, t in INPUTS.items()]
+        rows += [(f"`{n}`", t, w) for n, (t, w) in BUILTINS.items()]
+        rows += [(f"`{n}`", "vec2[k·k]", "the k×k neighbourhood's offsets in texture units, row by row (Listing 9.3)")
+                 for n in OFFSETS]
+        return _table(("name", "type", "what it holds"), rows)
+    raise ValueError(f"names: unknown table {which!r}")
+
+
+def m_book_listings(ctx):
+    """The book's listings shipped under shaders/book/: file, what it is (its first comment line)."""
+    folder = ROOT / "src/sintesis/shaders/book"
+    rows = []
+    for f in sorted(folder.glob("*.glsl"), key=lambda p: [int(x) if x.isdigit() else x
+                                                          for x in re.split(r"(\d+)", p.name)]):
+        head = []
+        for line in f.read_text(encoding="utf-8").splitlines():
+            if not line.strip().startswith("//"):
+                break
+            head.append(line.strip().lstrip("/ ").strip())
+        text = " ".join(h for h in head if h)
+        first = re.split(r"(?<=\.)\s", text, maxsplit=1)[0] if text else ""  # its first sentence
+        rows.append((f"`{f.name}`", first))
+    return _table(("file (src/sintesis/shaders/book/)", "what it is"), rows)
+
+
 MACROS = {"source": m_source, "python": m_python, "gallery": m_gallery, "gallery_chapter": m_gallery_chapter,
-          "book_items": m_book_items, "features": m_features, "cli_help": m_cli_help, "notebooks": m_notebooks}
+          "book_items": m_book_items, "features": m_features, "cli_help": m_cli_help, "notebooks": m_notebooks,
+          "names": m_names, "book_listings": m_book_listings}
 MACRO_RE = re.compile(r"(?<!\\)\{\{\s*(\w+)\((.*?)\)\s*\}\}")  # \{{ … }} writes the braces themselves
 SCENE_BLOCK_RE = re.compile(r"^```toml scene\n(.*?)^```", re.S | re.M)
 

@@ -42,7 +42,7 @@ def listing_1_2_program() -> np.ndarray:
 
 @entry("own-shader-wave", "A reader's own program from a scene file (examples/scenes/own_shader.toml): a vertex "
        "wave whose amplitude is an expression over time, an image uniform, sintesis's Phong included",
-       spec=("C13.1", "C13.2"), chapter=1, source="Chapter 1 (programming the pipeline)")
+       spec=("C13.1", "C13.2"), chapter=1, source="Sections 1.5, 1.6")
 def own_shader_wave() -> np.ndarray:
     from .compose import tile
     times = (0.0, 0.5, 1.2)

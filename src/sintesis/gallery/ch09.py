@@ -161,7 +161,7 @@ def morph_sheet() -> np.ndarray:
 # beside sintesis's own effect: the two give the same pixels (tests/gl/test_image_user_shader.py).
 
 @entry("listing-9.1-program", "Listing 9.1 as a shader file (alfa = 1.6) beside the built-in brightness",
-       spec=("C13.5", "C9.1"), chapter=9, source="Listing 9.1")
+       spec=("C13.5", "C13.3", "C9.1"), chapter=9, source="Listing 9.1")
 def listing_9_1_program() -> np.ndarray:
     from .. import imaging
     a = photo("chelsea")
@@ -170,7 +170,7 @@ def listing_9_1_program() -> np.ndarray:
 
 
 @entry("listing-9.2-program", "Listing 9.2 as a shader file (alfa = 0.33) beside the built-in blend",
-       spec=("C13.5", "C9.1"), chapter=9, source="Listing 9.2")
+       spec=("C13.5", "C13.3", "C9.1"), chapter=9, source="Listing 9.2")
 def listing_9_2_program() -> np.ndarray:
     from .. import imaging
     a = photo("chelsea")
@@ -180,7 +180,7 @@ def listing_9_2_program() -> np.ndarray:
 
 
 @entry("listing-9.3-program", "Listing 9.3 as a shader file (Table 9.1's filters) beside the built-in convolution",
-       spec=("C13.5", "C9.2"), chapter=9, source="Listing 9.3")
+       spec=("C13.5", "C13.3", "C9.2"), chapter=9, source="Listing 9.3")
 def listing_9_3_program() -> np.ndarray:
     from .. import imaging
     a = photo("astronaut")
