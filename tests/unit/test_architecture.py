@@ -23,6 +23,7 @@ LAYERS = {  # module name prefix → layer; the longest prefix wins
     "sintesis.images": FOUNDATION,
     "sintesis.transforms": DATA, "sintesis.scene": DATA, "sintesis.geometry": DATA, "sintesis.curves": DATA,
     "sintesis.textures": DATA, "sintesis.animation": DATA, "sintesis.glsl": DATA,
+    "sintesis.watch": DATA,  # live reload: which files a scene reads, polled (no GL)
     "sintesis.gl": GL,
     "sintesis.render": RENDERING, "sintesis.passes": RENDERING, "sintesis.imaging": RENDERING,
     "sintesis.cli": TOP, "sintesis.commands": TOP, "sintesis.app": TOP, "sintesis.notebook": TOP,

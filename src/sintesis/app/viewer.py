@@ -16,13 +16,25 @@ Controls (F1 shows them in the window):
 A scene with several ``views`` is shown through its main camera (one
 interactive view). Everything here is headless: the window feeds events in
 and draws with :meth:`Viewer.render`; tests inject the same events.
+
+Live reload: given a ``loader`` (how the scene was loaded: the same file,
+overrides and ``allow_outside``), the viewer polls the scene's files
+(:class:`sintesis.watch.Watcher`, from a timer) and on a save loads the scene
+again, draws it once with a fresh renderer to find compile errors, and only
+then swaps it in, keeping the camera the user moved and the parameter values
+set with keys or the menu. A scene that fails to
+load or to draw leaves the last good one on screen; its error lines are
+shown (:meth:`Viewer.error_lines`, the window's overlay) and reported, until
+a later save loads and draws.
 """
 
 from __future__ import annotations
 
 import collections
+import os
 import re
 import sys
+import time as _time
 from pathlib import Path
 from typing import Any, Callable
 
@@ -36,6 +48,8 @@ from .app import App
 from .camera_control import CameraControl
 from .menus import EXIT, FRONT, PERSPECTIVE, SIDE, TOP, Menu, SceneAction, listing_10_1, scene_menu
 from .timers import Clock
+
+WATCH_MS = 250.0  # how often the scene's files are polled (a save shows within about half a second)
 
 CLICK_SLOP = 3  # pixels a press may move and still be a click (a selection), not a drag
 FRAME_MS = 1000.0 / 60.0
@@ -112,7 +126,8 @@ class Viewer(App):
 
     def __init__(self, scene: Scene, width: int | None = None, height: int | None = None,
                  clock: Clock | None = None, out: Callable[[str], None] | None = None,
-                 screenshot: str | Path = "sintesis-view.png"):
+                 screenshot: str | Path = "sintesis-view.png", loader: Callable[[], Scene] | None = None,
+                 err: Callable[[str], None] | None = None):
         w, h = width or scene.size[0], height or scene.size[1]
         name = Path(scene.source).name if scene.source else "scene"
         super().__init__(w, h, title=f"sintesis — {name}", clock=clock)
@@ -124,6 +139,7 @@ class Viewer(App):
         self.animating = False
         self._anim_timer = None
         self.out = out or (lambda s: print(s, flush=True, file=sys.stdout))
+        self.err = err or (lambda s: print(f"error: {s}", flush=True, file=sys.stderr))
         self.renderer = None
         self.picker = None
         self.selection = None  # a sintesis.render.picking.Pick, or None
@@ -147,6 +163,17 @@ class Viewer(App):
             self.callbacks.add(kind, fn)
         if uses_time(scene):
             self.set_animating(True)
+        # Live reload (module docstring): what is watched, the error shown, whether the scene draws.
+        self.loader = loader
+        self.errors: list[str] = []
+        self.reloads = 0
+        self._touched: set[str] = set()  # parameters the user set (keys, menu): a reload keeps their values
+        self._broken = False  # the current scene failed to draw: show the error, not a half-drawn frame
+        self.watcher = None
+        if loader is not None:
+            from ..watch import Watcher, watched_files
+            self.watcher = Watcher(watched_files(scene.files))
+            self._watch_timer = self.timer(WATCH_MS, self._watch, 0)
 
     # --- state --------------------------------------------------------------
     @property
@@ -190,8 +217,123 @@ class Viewer(App):
 
     def set_param(self, name: str, value: float) -> float:
         v = self.scene.set_param(name, value)
+        self._touched.add(name)
+        self._broken = False  # the new value may draw
         self.post_redisplay()
         return v
+
+    # --- live reload -----------------------------------------------------------
+    def _watch(self, value: int) -> None:
+        """The watch timer: poll the files, reload on a settled change, re-arm."""
+        try:
+            if self.watcher.poll():
+                self.reload()
+        finally:
+            self._watch_timer = self.timer(WATCH_MS, self._watch, value + 1)
+
+    def reload(self) -> bool:
+        """Load the scene again and swap it in; True when the new scene is shown.
+
+        The camera the user moved stays (one not moved follows the file's), and so do the values of
+        parameters the user set with keys or the menu; Home goes to the file's camera.
+
+        On failure (the file does not load, its keys or menu are wrong, a program does not compile
+        or link) the current scene stays, :attr:`errors` holds the message lines and each is
+        reported with ``err``; the files stay watched, so the next save tries again.
+        """
+        if self.loader is None:
+            return False
+        from ..watch import watched_files
+        t0 = _time.perf_counter()
+        self.watcher.mark()  # an edit made while this loads and draws is a change afterwards
+        try:
+            scene = self.loader()
+        except Exception as exc:  # whatever the file holds, the window goes on
+            # What the broken file would read is unknown: watch what was read before, and the folder,
+            # so that adding a missing file (not only editing a known one) reloads too.
+            folder = [Path(self.scene.source).resolve().parent] if self.scene.source else []
+            self._reload_failed(exc, [*self.watcher.paths, *folder])
+            return False
+        files = watched_files(scene.files)
+        self.watcher.watch([*self.watcher.paths, *files])  # the new files from now, the old ones too until it draws
+        try:
+            for name in self._touched & set(scene.params) & set(self.scene.params):  # the user's values stay
+                scene.set_param(name, self.scene.params[name].value)
+            bindings = key_bindings(scene)
+            menu = listing_10_1(self._menu_value)
+            if scene.menu:
+                menu.add_separator()
+                scene_menu(scene.menu, self._menu_value, scene.params, scene.source or "<scene>", menu=menu)
+            home = scene.camera
+            if scene.fit:
+                home = home.fit(*scene.bounds(items=scene.collect(time=self.time)), aspect=self.aspect)
+            moved = self.control.camera is not self.control.home
+            control = self.control if moved else CameraControl(home)
+            renderer = self._trial_draw(scene, control.camera)
+        except Exception as exc:
+            self._reload_failed(exc)
+            return False
+        # It loads and draws: swap it in.
+        if renderer is not None:
+            old = self.renderer
+            self.attach_renderer(renderer)
+            old.release()
+        control.home = home  # Home goes to the edited file's camera; the camera the user moved stays
+        self.control = control
+        self.scene = scene
+        self.bindings = bindings
+        self.menu = menu
+        self.close_menu()
+        self.attach_menu(ev.RIGHT_BUTTON, menu)
+        if self.selection is not None:
+            self.selection = None  # its item belongs to the old scene
+        self.set_animating(uses_time(scene))
+        self.errors = []
+        self._broken = False
+        self.reloads += 1
+        self.watcher.watch(files)
+        self.post_redisplay()
+        self.out(f"reloaded {self.name} in {(_time.perf_counter() - t0) * 1000.0:.0f} ms")
+        return True
+
+    def _trial_draw(self, scene: Scene, camera: Camera):
+        """Draw ``scene`` once with a fresh renderer like the current one (None without one); it raises
+        what drawing raises (a compile error shows only now), leaving the current renderer untouched."""
+        old = self.renderer
+        if old is None:
+            return None
+        from ..render import Renderer
+        r = Renderer(*self.size, samples=old.target.requested_samples, ctx=old.ctx)
+        try:
+            r.draw(scene, time=self.time, camera=camera)
+            r.target.resolve()
+        except BaseException:
+            r.release()
+            raise
+        return r
+
+    def _reload_failed(self, exc: BaseException, paths=None) -> None:
+        if paths is not None:
+            self.watcher.watch(paths)
+        self._show_error(exc)
+        self.post_redisplay()
+
+    def _show_error(self, exc: BaseException) -> None:
+        from ..watch import error_lines
+        self.errors = error_lines(exc)
+        for line in self.errors:
+            self.err(line)
+
+    def error_lines(self) -> list[str]:
+        """The overlay's error box: what failed and why, one line per error (empty: none).
+
+        Paths under the current folder are shown relative to it (the box is small; ``err`` gets them whole).
+        """
+        if not self.errors:
+            return []
+        head = "cannot draw the scene:" if self._broken else "reload failed; showing the last good scene:"
+        here = str(Path.cwd()).rstrip("/\\") + os.sep
+        return [head, *(line.replace(here, "") for line in self.errors)]
 
     # --- built-in handlers ---------------------------------------------------
     def _keyboard(self, char: str, x: int, y: int) -> bool | None:
@@ -282,6 +424,8 @@ class Viewer(App):
                 self.scene.set_param(k, v)
             for k, v in value.add.items():
                 self.scene.set_param(k, self.scene.params[k].value + v)
+            self._touched.update(value.set, value.add)
+            self._broken = False
             if value.view:
                 c.view(value.view, *self.bounds(), aspect=self.aspect)
         elif value == PERSPECTIVE:  # Listing 10.1's callback: a switch on the entry's value
@@ -307,7 +451,13 @@ class Viewer(App):
         w, h = self.size
         if not (0 <= x < w and 0 <= y < h):
             return self.selection
-        hit = self.picker.pick(self.scene, x, y, time=self.time, camera=self.camera)
+        if self._broken:
+            return self.selection
+        try:
+            hit = self.picker.pick(self.scene, x, y, time=self.time, camera=self.camera)
+        except Exception as exc:  # a scene that cannot be drawn cannot be picked either
+            self._show_error(exc)
+            return self.selection
         changed = (hit is None) != (self.selection is None) or (hit is not None and hit.id != self.selection.id)
         self.selection = hit
         if changed:
@@ -321,16 +471,30 @@ class Viewer(App):
         return f"{self.title}{sel}"
 
     def render(self):
-        """Draw the scene and the selection highlight into the renderer's target; return the frames."""
+        """Draw the scene and the selection highlight into the renderer's target; return the frames.
+
+        A scene that fails to draw (say a program that does not compile, in the scene the viewer
+        was opened with) is reported once and shows its background until a reload or a new
+        parameter value draws.
+        """
         from ..render.picking import draw_selection
         r = self.renderer
         if r.size != self.size:
             r.resize(*self.size)
-        frames = r.draw(self.scene, time=self.time, camera=self.camera)
-        if self.selection is not None and frames:
-            item = next((it for it in frames[0].items if it.id == self.selection.id), None)
-            if item is not None:
-                draw_selection(r, frames[0], item)
+        frames = []
+        if not self._broken:
+            try:
+                frames = r.draw(self.scene, time=self.time, camera=self.camera)
+                if self.selection is not None and frames:
+                    item = next((it for it in frames[0].items if it.id == self.selection.id), None)
+                    if item is not None:
+                        draw_selection(r, frames[0], item)
+            except Exception as exc:  # the window goes on and says why
+                self._broken = True
+                self._show_error(exc)
+                frames = []
+        if self._broken:
+            r.target.clear(tuple(self.scene.background) + (1.0,))
         r.target.resolve()
         return frames
 

@@ -10,6 +10,11 @@ display, Listing 1.1); imgui draws the overlay and the pop-up menu on top.
 GLFW's callbacks become the application's ``dispatch_*`` calls, in
 framebuffer pixels with the origin at the top left. The loop sleeps until
 an event or the next timer unless something asked for a redisplay.
+
+The renderer is the application's (``app.renderer``): a viewer that reloads
+its scene swaps in a new one, and the window draws and releases whichever
+is current. An application's ``error_lines()`` are shown in a red box under
+the status overlay (a failed live reload: file:line and message).
 """
 
 from __future__ import annotations
@@ -90,16 +95,21 @@ class Window:
         app.ctx = self.ctx  # display callbacks of a plain App draw with it
         self._title = None
         self._settle = 2  # imgui needs a frame or two after input to lay itself out
-        self.renderer = None
+        self._draws_with_renderer = False
         if hasattr(app, "attach_renderer"):
             from ..render import Renderer
             fw, fh = glfw.get_framebuffer_size(self.win)
-            self.renderer = Renderer(fw, fh, samples=samples, ctx=self.ctx)
-            app.attach_renderer(self.renderer)
+            app.attach_renderer(Renderer(fw, fh, samples=samples, ctx=self.ctx))
+            self._draws_with_renderer = True
         self._init_imgui()
         self._install_callbacks()
         fw, fh = glfw.get_framebuffer_size(self.win)
         app.dispatch_reshape(fw, fh)
+
+    @property
+    def renderer(self):
+        """The application's current renderer (a reload may have replaced it), or None."""
+        return getattr(self.app, "renderer", None) if self._draws_with_renderer else None
 
     # --- imgui -------------------------------------------------------------
     def _init_imgui(self) -> None:
@@ -266,12 +276,28 @@ class Window:
         overlay = imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.always_auto_resize | \
             imgui.WindowFlags_.no_inputs | imgui.WindowFlags_.no_saved_settings | \
             imgui.WindowFlags_.no_focus_on_appearing | imgui.WindowFlags_.no_nav
+        below = 6.0  # the top of the error box: under the status overlay
         if hasattr(app, "status_lines"):
             imgui.set_next_window_pos(imgui.ImVec2(6, 6))
             imgui.set_next_window_bg_alpha(0.55)
             imgui.begin("##status", None, overlay)
             for line in app.status_lines():
                 imgui.text(line)
+            below = imgui.get_window_pos().y + imgui.get_window_size().y + 4
+            imgui.end()
+        errors = app.error_lines() if hasattr(app, "error_lines") else []
+        if errors:
+            fw, _ = self.glfw.get_framebuffer_size(self.win)
+            imgui.set_next_window_pos(imgui.ImVec2(6, below))
+            imgui.set_next_window_bg_alpha(0.8)
+            imgui.begin("##errors", None, overlay)
+            imgui.push_text_wrap_pos(max(60.0, fw - 24.0))  # long lines wrap inside the window
+            for i, line in enumerate(errors):  # unformatted: a message's own % signs stay text
+                imgui.push_style_color(imgui.Col_.text, imgui.ImVec4(1.0, 0.85, 0.4, 1.0) if i == 0 else
+                                       imgui.ImVec4(1.0, 0.45, 0.4, 1.0))
+                imgui.text_unformatted(line)
+                imgui.pop_style_color()
+            imgui.pop_text_wrap_pos()
             imgui.end()
         line = app.param_line() if hasattr(app, "param_line") else ""
         if line:
@@ -382,9 +408,10 @@ class Window:
             self.gui.shutdown()
         except Exception:
             pass  # the context is going away with the window anyway
-        if self.renderer is not None:
-            self.renderer.release()
-            self.renderer = None
+        r = self.renderer
+        if r is not None:
+            r.release()
+            self._draws_with_renderer = False
         self.glfw.destroy_window(self.win)
         self.win = None
         self.glfw.terminate()

@@ -9,17 +9,40 @@ A film (frame k at time k / fps, never the wall clock)::
     sintesis render scene.toml --frames 0:240 --fps 24 -o film.mp4          # .webm, .mkv, .mov, .gif too
     sintesis render scene.toml --frames 0:240 -o frames/%04d.png --resume   # skips complete frames
     sintesis render scene.toml --frames 0:2400 -o frames/%04d.png --workers 4 [--scheduler tcp://HOST:8786]
+
+Live preview for an editor that shows a PNG (see ``WATCH_HELP``)::
+
+    sintesis render scene.toml -o preview.png --watch
+
+``SINTESIS_WATCH_MAX_RENDERS=N`` ends the watch after N renders (errors count), for tests and scripts.
 """
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 from ._args import size
 
+WATCH_HELP = """\
+--watch: render once, then watch the scene file and every file it reads (its
+base scenes, meshes, images, cube-map folders, GLSL files and their
+#includes) and render again after each save, printing one line per render:
+
+  rendered OUT (W×H) in N ms
+  error: MESSAGE              (one line per error line; a shader names file:line)
+
+OUT is replaced only by a complete new image, so after an error the last good
+image stays. Changes are polled four times a second and rendered once they
+have settled, so an editor's two-step or atomic save gives one render. Ctrl-C
+ends the watch after the current render, with exit status 0. --watch is for
+one still image: not with --frames.
+"""
+
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("render", help="render a scene file to PNG (or .jpg, .rgb), or frames to a video / sequence")
+    p = sub.add_parser("render", help="render a scene file to PNG (or .jpg, .rgb), or frames to a video / sequence",
+                       epilog=WATCH_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scene", type=Path, help="scene file (TOML)")
     p.add_argument("-o", "--output", type=Path, required=True,
                    help="output image file; with --frames a video (.mp4 .webm .mkv .mov .avi .gif) "
@@ -31,6 +54,8 @@ def add_parser(sub) -> None:
                    help="override a scene parameter or key (repeatable), e.g. --set crane.turn=30")
     p.add_argument("--allow-outside", action="store_true",
                    help="let the scene refer to files outside its folder")
+    p.add_argument("--watch", action="store_true",
+                   help="render again whenever the scene or a file it reads is saved (see below)")
     a = p.add_argument_group("animation (chapter 12)")
     a.add_argument("--frames", metavar="A:B[:STEP]",
                    help="render frames A … B−1 (every STEP-th) at times k / fps")
@@ -58,8 +83,106 @@ def _single(args) -> int:
     return 0
 
 
+def _render_once(args, watcher) -> None:
+    """Load, render and write once for ``--watch``, print the outcome, and tell ``watcher`` what to watch.
+
+    Nothing a file can contain ends the watch: every failure is printed as ``error:`` lines.
+    """
+    import time
+    from ..images import write_image
+    from ..render import render_scene
+    from ..scene import load_scene
+    from ..watch import watched_files
+    t0 = time.perf_counter()
+    scene_file = args.scene.resolve()
+    try:
+        scene = load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+    except Exception as exc:  # reported, and the watch goes on
+        # What the broken scene would read is unknown: keep watching what it read before, and its
+        # folder, so that adding a missing file (not only editing a known one) renders again.
+        watcher.watch([scene_file, *watcher.paths, scene_file.parent])
+        _print_error(exc)
+        return
+    watcher.watch(watched_files([scene_file, *scene.files]))  # now: an edit while rendering is seen next
+    try:
+        w, h = args.size or scene.size
+        image = render_scene(scene, w, h, samples=args.samples, time=args.time)
+        write_image(args.output, image)  # a temporary file renamed onto OUT: the last good image stays
+    except Exception as exc:
+        _print_error(exc)
+        return
+    ms = (time.perf_counter() - t0) * 1000.0
+    print(f"rendered {args.output} ({w}×{h}) in {ms:.0f} ms", flush=True)
+
+
+def _print_error(exc: Exception) -> None:
+    from ..watch import error_lines
+    for line in error_lines(exc):
+        print(f"error: {line}", flush=True)
+
+
+def _watch(args) -> int:
+    """``--watch``: render, wait for a change, render again; Ctrl-C ends it after the current render."""
+    import signal
+    from ..watch import Watcher, max_renders, wait_for_change
+    limit = max_renders()
+    watcher = Watcher([args.scene.resolve()])
+    state = {"rendering": False, "stop": False}
+
+    def interrupt(signum, frame):
+        if state["rendering"] and not state["stop"]:
+            state["stop"] = True  # let this render finish; a second Ctrl-C stops at once
+            return
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGINT, interrupt)
+    except ValueError:  # not the main thread (an embedding program): Ctrl-C stays theirs
+        previous = None
+    renders = 0
+    try:
+        while True:
+            state["rendering"] = True
+            watcher.mark()  # an edit made while this render runs is a change afterwards
+            _render_once(args, watcher)
+            state["rendering"] = False
+            renders += 1
+            if state["stop"] or (limit is not None and renders >= limit):
+                break
+            wait_for_change(watcher)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+    return 0
+
+
+def _check_image_suffix(path: Path) -> None:
+    """Refuse, before the watch starts, an output no render could write (it would fail on every save)."""
+    from ..errors import ParameterError
+    from ..images import _FORMATS
+    suffix = path.suffix.lower()
+    if suffix == ".rgb" or suffix in _FORMATS:
+        return
+    from PIL import Image
+    if suffix not in Image.registered_extensions():
+        raise ParameterError(f"{path}: unknown image format {suffix or '(no suffix)'!r} "
+                             "(use .png, .jpg, .bmp, .tif or .rgb)")
+
+
 def run(args) -> int:
     from ..errors import ParameterError
+    if args.watch:
+        if args.frames is not None:
+            raise ParameterError("--watch renders one still image; it cannot be used with --frames")
+        from ..animation.video import VIDEO_SUFFIXES
+        if args.output.suffix.lower() in VIDEO_SUFFIXES:
+            raise ParameterError(f"--watch renders one still image, not a video ({args.output})")
+        _check_image_suffix(args.output)
+        from ..watch import max_renders
+        max_renders()  # a bad SINTESIS_WATCH_MAX_RENDERS fails before the first render
+        return _watch(args)
     if args.frames is None:
         for flag, given in (("--fps", args.fps is not None), ("--resume", args.resume),
                             ("--workers", args.workers is not None), ("--scheduler", args.scheduler)):

@@ -8,7 +8,8 @@ from ._args import size
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("view", help="open a scene file in an interactive window (F1 in the window lists the keys)")
+    p = sub.add_parser("view", help="open a scene file in an interactive window (F1 in the window lists the keys); "
+                                    "it reloads when the scene or a file it reads is saved")
     p.add_argument("scene", type=Path, help="scene file (TOML)")
     p.add_argument("--size", type=size, help="window WIDTHxHEIGHT (default: the scene's [render] size)")
     p.add_argument("--samples", type=int, help="multisample count (default: the scene's)")
@@ -23,16 +24,26 @@ def add_parser(sub) -> None:
 
 
 def run(args) -> int:
+    import sys
     from ..app.viewer import Viewer
     from ..app.window import Window
     from ..errors import ParameterError
     from ..scene import load_scene
-    scene = load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+
+    def load():
+        return load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+
+    def err(line: str) -> None:
+        print(f"sintesis view: error: {line}", file=sys.stderr, flush=True)
+
+    scene = load()
     w, h = args.size or scene.size
     samples = scene.samples if args.samples is None else args.samples
     if samples < 0:
         raise ParameterError(f"--samples must be ≥ 0, got {samples}")
-    viewer = Viewer(scene, w, h, screenshot=args.screenshot)  # checks the scene's keys and menu first
+    # Live reload: the scene's files are watched; a save loads it again the same way (same --set,
+    # --allow-outside), keeping the camera; an error is shown in the window while the last good scene stays.
+    viewer = Viewer(scene, w, h, screenshot=args.screenshot, loader=load, err=err)  # checks keys and menu first
     window = Window(viewer, samples=samples)
     print(f"viewing {args.scene} ({w}x{h}); F1 for keys, Esc to quit", flush=True)
     return window.run(max_seconds=args.max_seconds)
