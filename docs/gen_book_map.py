@@ -48,6 +48,8 @@ SPEC_SECTIONS = {
 # SPEC IDs that go beyond the book: a row of their own.
 BEYOND = {
     "C1.6": ("beyond-notebooks", 1, "Notebooks: scenes, frames and images shown inline in Jupyter"),
+    "C13.6": ("beyond-live-reload", 1, "Live reload: the viewer and render --watch reload on save, errors shown, "
+                                       "the last good picture kept"),
 }
 
 # Exercises that are questions to think about, answered in the text of the chapter's tutorial page.
