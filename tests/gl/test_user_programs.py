@@ -409,3 +409,27 @@ def test_a_readers_program_is_reflected_in_a_mirror_like_the_builtin(tmp_path, v
     reflection = (b > 128) & (no_mirror < 128)
     assert reflection.sum() > 50  # the mirror shows the box below the floor line
     assert ((a > 128) != (b > 128)).sum() <= 4
+
+
+def test_a_sampler_takes_a_texture_table_with_wrap_and_filter(tmp_path):
+    """``{ file, wrap, filter }``: reading at s = 1.25 gives texel column 1 with repeat and the last
+    column with clamp (nearest filtering, so exact texel values)."""
+    from sintesis.images import write_image
+    img = np.zeros((1, 4, 4), np.uint8)
+    img[0, :, 0] = [10, 60, 110, 160]  # red grows along s
+    img[..., 3] = 255
+    write_image(tmp_path / "ramp.png", img)
+    frag = "uniform sampler2D pattern; out vec4 c;\nvoid main() { c = texture(pattern, vec2(1.25 + 0.125, 0.5)); }\n"
+    write(tmp_path, {"v.vert": FLAT_VERT, "tex.frag": frag})
+    raw = {"render": {"size": [8, 8]}, "camera": {"eye": [0, 0, 3]},
+           "programs": {"t": {"vertex": "v.vert", "fragment": "tex.frag"}},
+           "objects": [{"mesh": {"primitive": "plane", "size": 4}, "transform": [{"rotate_x": 90}], "program": "t"}]}
+    got = {}
+    with Renderer(8, 8) as r:
+        for wrap in ("repeat", "clamp"):
+            raw["programs"]["t"]["uniforms"] = {"pattern": {"file": "ramp.png", "wrap": wrap, "filter": "nearest"}}
+            got[wrap] = int(r.render(build_scene(raw, tmp_path / "s.toml"))[4, 4, 0])
+    assert got == {"repeat": 60, "clamp": 160}
+    raw["programs"]["t"]["uniforms"] = {"pattern": {"file": "ramp.png", "mode": "decal"}}
+    with pytest.raises(SceneError, match="texture table takes file, wrap, filter.*unknown key 'mode'"):
+        build_scene(raw, tmp_path / "s.toml")

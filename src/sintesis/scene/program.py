@@ -26,7 +26,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from ..errors import SceneError, ShaderError
+from ..errors import SceneError, ShaderError, SintesisError
 from ..glsl import SHADER_DIR, Source, declarations, preprocess, preprocess_text
 from .revision import Tracked
 
@@ -143,8 +143,9 @@ class Program(Tracked):
                 raise SceneError(f"{self.label}: vertex input {name!r} is not one sintesis feeds (it feeds {known})")
         self.values = {k: _uniform_value(self, k, v, resolve) for k, v in (self.uniforms or {}).items()}
         # The images, cube-map folders and volumes named by file (watched like the GLSL files).
-        self.texture_files = [resolve(str(v)) for k, v in (self.uniforms or {}).items()
-                              if self.values[k][0] == "texture" and isinstance(v, (str, Path))]
+        self.texture_files = [resolve(str(v["file"] if isinstance(v, Mapping) else v))
+                              for k, v in (self.uniforms or {}).items()
+                              if self.values[k][0] == "texture" and isinstance(v, (str, Path, Mapping))]
 
     @property
     def writes_clip_distance(self) -> bool:
@@ -299,7 +300,25 @@ def _texture(v: Any, label: str, resolve):
         if not path.is_file():
             raise SceneError(f"{label}: no such image file {str(v)!r}")
         return load_texture(path, filter="linear")
-    raise SceneError(f"{label}: a sampler2D takes an image file, got {_short(v)}")
+    if isinstance(v, Mapping):  # a texture table: { file = "brick.jpg", wrap = "clamp", filter = "mipmap" }
+        extra = sorted(set(v) - set(TEXTURE_TABLE_KEYS))
+        if "file" not in v or extra:
+            raise SceneError(f"{label}: a texture table takes {', '.join(TEXTURE_TABLE_KEYS)} (file required)"
+                             + (f"; unknown key {extra[0]!r}" if extra else ""))
+        path = resolve(str(v["file"]))
+        if not path.is_file():
+            raise SceneError(f"{label}: no such image file {str(v['file'])!r}")
+        wrap = v.get("wrap", "repeat")
+        ws, wt = (wrap, wrap) if isinstance(wrap, str) else tuple(wrap) if len(wrap) == 2 else (None, None)
+        try:
+            return load_texture(path, wrap_s=ws, wrap_t=wt, filter=v.get("filter", "mipmap"))
+        except (SintesisError, ValueError, TypeError) as exc:
+            raise SceneError(f"{label}: {exc}") from None
+    raise SceneError(f"{label}: a sampler2D takes an image file or a texture table, got {_short(v)}")
+
+
+#: The keys of a texture table given to a sampler2D (as an object's ``texture`` table).
+TEXTURE_TABLE_KEYS = ("file", "wrap", "filter")
 
 
 def _cube_map(v: Any, label: str, resolve):
@@ -349,7 +368,7 @@ def _short(v: Any) -> str:
 
 #: What each sampler type takes: GLSL type → (what, loader).
 TEXTURE_KINDS: dict[str, tuple[str, Callable]] = {
-    "sampler2D": ("an image file (or, in Python, an array or Texture2D)", _texture),
+    "sampler2D": ("an image file or a texture table (or, in Python, an array or Texture2D)", _texture),
     "samplerCube": ("a folder of six face images (or a CubeMap)", _cube_map),
     "sampler3D": ("a .npy file of shape (depth, height, width[, channels]) (or an array or Texture3D)", _volume),
 }
