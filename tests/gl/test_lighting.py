@@ -100,6 +100,66 @@ def test_flat_shading_gives_one_colour_per_face():
     assert 4 < len(colours) < 80  # a few dozen faces, not a gradient
 
 
+def flat_file_scene(segments, rings):
+    """sphere_scene("flat", …) written as a scene file (the loader's path)."""
+    return build_scene({
+        "render": {"size": [N, N], "background": [0, 0, 0]},
+        "camera": {"projection": "ortho", "eye": [0, 0, 5], "target": [0, 0, 0], "left": -HALF, "right": HALF,
+                   "bottom": -HALF, "top": HALF, "near": 1, "far": 10},
+        "lights": [{k: list(v) if isinstance(v, tuple) else v for k, v in SUN.items()}],
+        "objects": [{"name": "ball", "mesh": {"primitive": "sphere", "radius": 1.0, "segments": segments,
+                                              "rings": rings},
+                     "material": {**{k: list(v) if isinstance(v, tuple) else v for k, v in MAT.items()},
+                                  "shading": "flat"}}],
+    })
+
+
+def test_flat_shading_from_python_equals_flat_shading_from_a_scene_file():
+    python = render(sphere_scene("flat", 8, 4))
+    file = render(flat_file_scene(8, 4))
+    assert (python[..., :3].sum(-1) > 0).mean() > 0.5  # the sphere fills most of the view
+    np.testing.assert_array_equal(python, file)
+
+
+@pytest.mark.parametrize("source", ["python", "file"])
+def test_flat_shading_is_one_colour_per_triangle_from_its_face_normal(source):
+    """Section 5.3's "plano": the model applied once per polygon, with the polygon's normal."""
+    from sintesis.render.picking import Picker
+    scene = sphere_scene("flat", 8, 4) if source == "python" else flat_file_scene(8, 4)
+    with Renderer(N, N) as r:
+        img = r.render(scene).astype(float) / 255
+        ids = Picker(r).id_buffer(scene)
+    prim = np.where(ids.ids > 0, ids.primitive, -1)
+    # Pixels well inside a triangle: their 3×3 neighbourhood is the same triangle.
+    inside = prim >= 0
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            inside &= np.roll(prim, (dy, dx), axis=(0, 1)) == prim
+    inside[[0, -1], :] = inside[:, [0, -1]] = False
+    # The renderer's sphere: 8 × 4 quads of two triangles; the normals of the book's polygons.
+    normals = make_primitive("sphere", radius=1.0, segments=8, rings=4).face_normals()
+    seen = np.unique(prim[inside])
+    assert len(seen) >= 20  # most faces that look at the camera
+    for p in seen:
+        colours = img[..., :3][inside & (prim == p)]
+        assert np.ptp(colours, axis=0).max() <= 1 / 255, f"triangle {p} is not one colour"
+        # Orthographic camera on the Z axis: eye-space normals are world normals, V = (0, 0, 1).
+        ref = phong_reference(normals[p], np.zeros(3), **MAT, lights=[SUN])
+        np.testing.assert_allclose(colours[0], ref, atol=2 / 255, err_msg=f"triangle {p}")
+
+
+def test_the_flat_mesh_is_made_once_per_mesh():
+    scene = sphere_scene("flat", 8, 4)
+    first = scene.collect()[0].mesh
+    assert first is not scene.nodes[0].mesh and first.indices is None
+    with Renderer(N, N) as r:
+        r.render(scene)
+        scene.nodes[0].material = scene.nodes[0].material.with_(ks=(0.1, 0.1, 0.1))  # a new graph revision
+        r.render(scene)
+        assert scene.collect()[0].mesh is first and len(r.meshes) == 1
+    assert first.flat_shaded() is first
+
+
 def plane_scene(light, size=N):
     return build_scene({
         "render": {"size": [size, size], "background": [0, 0, 0]},

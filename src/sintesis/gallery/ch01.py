@@ -18,8 +18,8 @@ def listing_1_2() -> np.ndarray:
 def listing_1_1() -> np.ndarray:
     from ..render import render_scene
     from ..scene import Scene
-    # The first program only clears the window to a colour: an empty scene.
-    return render_scene(Scene(background=(0.2, 0.3, 0.5)), 128, 96)
+    # The first program only clears the window to a colour, glClearColor(1, 1, 0, 1): an empty yellow scene.
+    return render_scene(Scene(background=(1.0, 1.0, 0.0)), 128, 96)
 
 
 @entry("listing-1.2-program", "Listing 1.2 as a program file (book:listing-1.2) beside the built-in unlit program",

@@ -39,8 +39,10 @@ def figure_4_5() -> np.ndarray:
        source="Section 4.3")
 def clipping() -> np.ndarray:
     full = render_file("crane.toml", (160, 120))
-    cut = render_file("crane.toml", (160, 120), ("camera.near=24.0", "camera.far=32.0"))
-    return tile([full, cut], ["near 0.5, far 200", "near 24, far 32"])
+    # The crane lies 25.5 to 31.3 units in front of the eye: the near plane cuts off the jib and the
+    # top of the mast, the far plane the back of the base and the ground behind it.
+    cut = render_file("crane.toml", (160, 120), ("camera.near=26.3", "camera.far=29.0"))
+    return tile([full, cut], ["near 0.5, far 200", "near 26.3, far 29"])
 
 
 @entry("reshape-aspect", "Reshape keeps the projection's aspect equal to the viewport's", spec=("C4.4",), chapter=4,

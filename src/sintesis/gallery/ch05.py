@@ -83,14 +83,24 @@ def table_5_1() -> np.ndarray:
 @entry("exercise-5.1", "The crane lit: Gouraud and Phong (Exercise 5.1)", spec=("C5.4",), chapter=5,
        source="Exercise 5.1")
 def exercise_5_1() -> np.ndarray:
+    from ..geometry import make_primitive
     from ..render import render_scene
-    from ..scene import load_scene
+    from ..scene import Light, load_scene
+    # A point light near big faces, shiny materials and a coarse sphere for the load: the highlight of
+    # a face with few vertices falls between them, where Gouraud only interpolates the corners' colours
+    # and Phong evaluates the model per fragment (a directional light on flat faces shows no difference).
+    light = Light(type="point", position=(6.0, 8.0, 4.0), La=(0.5, 0.5, 0.5), Ld=(0.9, 0.9, 0.9),
+                  Ls=(1.0, 1.0, 1.0), attenuation=(1.0, 0.0, 0.004))
+    ball = make_primitive("sphere", radius=1.2, segments=10, rings=5)
     imgs = []
     for shading in ("gouraud", "phong"):
-        sc = load_scene(scene_path("crane.toml"))
+        sc = load_scene(scene_path("crane.toml"), ("crane.hoist=3",))
+        sc.lights = [light]
         for _, node in sc.walk():
+            if node.name == "load":
+                node.mesh = ball
             if node.material.lit:
-                node.material = node.material.with_(shading=shading)
+                node.material = node.material.with_(shading=shading, ks=(0.9, 0.9, 0.9), shininess=40.0)
         imgs.append(render_scene(sc, 160, 120))
     return tile(imgs, ["Gouraud", "Phong"])
 

@@ -54,18 +54,22 @@ def figure_6_2() -> np.ndarray:
 @entry("figure-6.3", "Texture coordinates per vertex: from the mesh, planar, spherical (figure 6.3)",
        spec=("C6.3",), chapter=6, source="Figure 6.3")
 def figure_6_3() -> np.ndarray:
-    from ..scene import build_scene
     from ..render import render_scene
-    imgs = []
-    for mode in ("mesh", "planar", "spherical"):
-        sc = build_scene({"render": {"background": [1, 1, 1]}, "camera": {"eye": [0, 0.8, 3.2], "fovy": 40},
-                          "lights": [SUN],
-                          "objects": [{"mesh": "sphere", "texcoords": mode,
-                                       "material": {"color": [1, 1, 1], "ks": [0.2, 0.2, 0.2]},
-                                       "texture": {"file": "cat.jpg", "filter": "linear"}}]},
-                         scene_path("textures.toml"))
-        imgs.append(render_scene(sc, 96, 96))
+    imgs = [render_scene(figure_6_3_scene(mode), 96, 96) for mode in ("mesh", "planar", "spherical")]
     return tile(imgs, ["mesh (u, v)", "planar", "spherical"])
+
+
+def figure_6_3_scene(mode: str):
+    """The textured sphere of figure 6.3 with ``texcoords = mode`` (``mesh``, ``planar``, ``spherical``)."""
+    from ..scene import build_scene
+    ball = {"mesh": "sphere", "texcoords": mode, "material": {"color": [1, 1, 1], "ks": [0.2, 0.2, 0.2]},
+            "texture": {"file": "cat.jpg", "filter": "linear"}}
+    if mode == "mesh":
+        # The sphere's u starts (and ends: its seam) on +Z, toward the camera: turn the seam away.
+        ball["transform"] = [{"rotate_y": 180}]
+    return build_scene({"render": {"background": [1, 1, 1]}, "camera": {"eye": [0, 0.8, 3.2], "fovy": 40},
+                        "lights": [SUN], "objects": [ball]},
+                       scene_path("textures.toml"))
 
 
 @entry("texture-filters", "Nearest, linear and mipmap filtering on a receding plane", spec=("C6.2",), chapter=6,

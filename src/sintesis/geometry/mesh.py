@@ -149,14 +149,35 @@ class Mesh:
             raise MeshError(f"mesh {self.name!r}: tangents need texture coordinates (a 'texcoord' attribute)")
         m = self if self.has("normal") else self.with_smooth_normals()
         tangents = compute_tangents(m.positions, m.attributes["normal"], m.attributes["texcoord"], m.triangles())
-        return Mesh(dict(m.attributes, tangent=tangents), m.indices, m.mode, m.name, m.restart)
+        out = Mesh(dict(m.attributes, tangent=tangents), m.indices, m.mode, m.name, m.restart)
+        if m._cache.get("flat_normals"):
+            out._cache["flat_normals"] = True  # the same face normals
+        return out
 
     def with_flat_normals(self) -> "Mesh":
         """Unshared vertices, each carrying its face's normal (flat shading)."""
         t = self.triangles().reshape(-1)
         attrs = {k: v[t] for k, v in self.attributes.items()}
         attrs["normal"] = np.repeat(self.face_normals(), 3, axis=0)
-        return Mesh(attrs, None, "triangles", self.name)
+        out = Mesh(attrs, None, "triangles", self.name)
+        out._cache["flat_normals"] = True
+        return out
+
+    def flat_shaded(self) -> "Mesh":
+        """The mesh flat shading draws: :meth:`with_flat_normals`, made once and kept with this mesh.
+
+        One normal per polygon, as the book's flat shading has it, whether the object comes
+        from a scene file or from Python (:meth:`Scene.collect <sintesis.scene.Scene.collect>`
+        calls this for every flat material). A mesh that already has face normals is itself.
+        Like :meth:`triangles`, it is kept: change a mesh's arrays in place after drawing it
+        flat and the flat copy is stale (make a new :class:`Mesh` instead).
+        """
+        if self._cache.get("flat_normals"):
+            return self
+        flat = self._cache.get("flat_shaded")
+        if flat is None:
+            flat = self._cache["flat_shaded"] = self.with_flat_normals()
+        return flat
 
     # --- topology checks (Exercise 2.1) ------------------------------------
     def _welded_triangles(self) -> np.ndarray:

@@ -39,7 +39,7 @@ def _loc(loc: Iterable[Any]) -> str:
     for part in loc:
         if isinstance(part, int):
             out += f"[{part}]"
-        elif part in ("str", "float", "int", "bool", "list[float]", "MaterialSection", "TextureSection") or \
+        elif part in ("str", "float", "int", "bool", "list[float]") or re.fullmatch(r"[A-Z]\w*Section", str(part)) or \
                 str(part).startswith(("list[", "dict[", "function-", "literal[")) or "[" in str(part):
             continue  # pydantic's union-branch labels say nothing to a user
         else:
@@ -477,7 +477,9 @@ class _Builder:
         material = self.material(o)
         if mesh is not None and mesh.is_surface:
             if o.normals == "flat" or (material.shading == "flat"):
-                mesh = self._cached(("flat", id(mesh)), lambda: mesh.with_flat_normals())
+                # Scene.collect gives every flat material face normals (Mesh.flat_shaded); made here
+                # already so that tangents for bump mapping are made on them.
+                mesh = mesh.flat_shaded()
             elif o.normals == "smooth" or (o.normals == "auto" and not mesh.has("normal")):
                 mesh = self._cached(("smooth", id(mesh)), lambda: mesh.with_smooth_normals())
             if any(OBJECT_SECTIONS[k].needs_tangents for k in material.features if k in OBJECT_SECTIONS) and not mesh.has("tangent"):

@@ -173,7 +173,10 @@ class Scene(Tracked):
                         if key in mat.features:
                             mat = at(mat, env)
                             dynamic[0] = True
-                items.append(DrawItem(path, node.mesh, world if world.dtype == np.float32 else
+                mesh = node.mesh
+                if mat.shading == "flat" and mesh.is_surface:
+                    mesh = mesh.flat_shaded()  # "Plano" (section 5.3): the normal of each polygon, made once
+                items.append(DrawItem(path, mesh, world if world.dtype == np.float32 else
                                       world.astype(np.float32), mat, node, ident))
             for c in node.children:
                 visit(c, world, path)

@@ -1,5 +1,6 @@
 // Gouraud shading (Listing 5.2): lighting evaluated per vertex, the colour interpolated.
-// With FLAT defined (flat shading) the provoking vertex's colour fills the face.
+// With FLAT defined (flat shading) the provoking vertex's colour fills the face; its normal is the
+// face's, as every vertex of a flat material's mesh carries its triangle's (Mesh.flat_shaded).
 #include "common/phong.glsl"
 #include "common/texturing.glsl"
 #include "common/switches.glsl"
