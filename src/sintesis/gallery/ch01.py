@@ -48,3 +48,14 @@ def own_shader_wave() -> np.ndarray:
     times = (0.0, 0.5, 1.2)
     images = [render_file("own_shader.toml", (128, 128), time=t) for t in times]
     return tile(images, [f"time = {t:g} s" for t in times])
+
+
+@entry("figure-1.2", "Objects drawn with shaders (figure 1.2): a contact sheet of sintesis's own renders",
+       spec=("C1.3", "C13.5"), chapter=1, source="Figure 1.2")
+def figure_1_2() -> np.ndarray:
+    from .compose import tile
+    scenes = [("ch8_environment.toml", "environment map"), ("ch8_lattice.toml", "lattice (discard)"),
+              ("ch8_bump.toml", "bump mapping"), ("ch8_solid.toml", "solid texture"),
+              ("ch7_mirror.toml", "mirror (stencil)"), ("own_shader.toml", "a program of your own")]
+    images = [render_file(name, (128, 128), time=0.5) for name, _ in scenes]
+    return tile(images, [t for _, t in scenes], cols=3)

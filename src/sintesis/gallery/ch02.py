@@ -121,3 +121,35 @@ def listing_2_3_program() -> np.ndarray:
     table["objects"][0]["program"] = "book:listing-2.3"
     book = render_scene(build_scene(table, path), 128, 128)
     return tile([book, builtin], ["book:listing-2.3", "built-in unlit"])
+
+
+def _quad_edges(rings: int, segments: int) -> np.ndarray:
+    """Line indices along the rows and the columns of a primitive's (rings+1)×(segments+1) grid: its quads' edges."""
+    w = segments + 1
+    idx = [(r * w + s, r * w + s + 1) for r in range(rings + 1) for s in range(segments)]
+    idx += [(r * w + s, (r + 1) * w + s) for s in range(segments + 1) for r in range(rings)]
+    return np.asarray(idx, np.uint32).ravel()
+
+
+@entry("figure-2.1", "The same torus as quadrilaterals and as triangles (figure 2.1)", spec=("C2.1", "C2.7"),
+       chapter=2, source="Figure 2.1")
+def figure_2_1() -> np.ndarray:
+    from ..geometry import make_primitive
+    from ..geometry.mesh import Mesh
+    from ..render import render_scene
+    from ..scene import Camera, Light, Material, Node, Scene
+    sides, segments = 8, 16
+    ball = make_primitive("torus", radius=1.0, tube=0.42, segments=segments, sides=sides)
+    n = ball.attributes["normal"]
+    edges = Mesh({"position": ball.attributes["position"] + 0.004 * n}, _quad_edges(sides, segments),
+                 mode="lines", name="quad edges")
+    shade = Material(color=(0.3, 0.6, 0.9), shading="gouraud", ks=(0.3, 0.3, 0.3))
+    cam = Camera(eye=(0.0, 2.3, 2.6), target=(0, 0, 0), fovy=45)
+    light = Light(direction=(-0.5, -1.0, -0.7), La=(0.4, 0.4, 0.4))
+    quads = Scene(nodes=[Node("ball", ball, shade), Node("edges", edges, Material(color=(0.05, 0.05, 0.1)))],
+                  camera=cam, lights=[light], background=(1, 1, 1))
+    tris = Scene(nodes=[Node("ball", ball, shade.with_(wireframe=(0.05, 0.05, 0.1)))], camera=cam, lights=[light],
+                 background=(1, 1, 1))
+    q = render_scene(quads, 192, 192, samples=4)
+    t = render_scene(tris, 192, 192, samples=4)
+    return tile([q, t], [f"{sides * segments} quadrilaterals", f"{ball.triangle_count} triangles"])

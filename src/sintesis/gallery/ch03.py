@@ -77,3 +77,9 @@ def listing_3_1_program() -> np.ndarray:
     from .compose import tile
     imgs = [render_scene(listing_3_1_scene("book:listing-3.1"), 160, 160), render_scene(listing_3_1_scene(), 160, 160)]
     return tile(imgs, ["book:listing-3.1", "built-in unlit"])
+
+
+@entry("figure-3.2", "Objects made by transforming primitives: a table and a snowman (figure 3.2)",
+       spec=("C3.1", "C3.6"), chapter=3, source="Figure 3.2")
+def figure_3_2() -> np.ndarray:
+    return render_file("transformed_objects.toml", (256, 192), samples=4)

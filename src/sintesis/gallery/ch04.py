@@ -51,3 +51,29 @@ def reshape() -> np.ndarray:
     wide = render_file("exercise_3_2.toml", (200, 100))
     tall = render_file("exercise_3_2.toml", (100, 200))
     return tile([wide, tall], ["200×100", "100×200"])
+
+
+@entry("figure-4.2", "A cube seen (a) in perspective and (b) in parallel projection (figure 4.2)",
+       spec=("C4.1",), chapter=4, source="Figure 4.2")
+def figure_4_2() -> np.ndarray:
+    from .compose import tile
+    from ..geometry import make_primitive
+    from ..render import render_scene
+    from ..scene import Camera, Light, Material, Node, Scene
+    from ..geometry.mesh import Mesh
+    cube = make_primitive("cube")
+    lo, hi = cube.attributes["position"].min(0), cube.attributes["position"].max(0)
+    corners = np.array([[(lo, hi)[i >> 2 & 1][0], (lo, hi)[i >> 1 & 1][1], (lo, hi)[i & 1][2]] for i in range(8)])
+    pairs = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]  # the 12 edges
+    edges = Mesh({"position": corners * 1.003}, np.asarray(pairs, np.uint32).ravel(), mode="lines", name="edges")
+    mat = Material(color=(0.85, 0.55, 0.25), shading="phong", ks=(0.2, 0.2, 0.2))
+    dark = Material(color=(0.1, 0.1, 0.1))
+    light = Light(direction=(-0.4, -0.8, -0.6), La=(0.4, 0.4, 0.4))
+    eye = (1.6, 1.3, 1.9)
+    images = []
+    for projection in ("perspective", "ortho"):
+        cam = Camera(eye=eye, target=(0, 0, 0), fovy=50, projection=projection, ortho_height=0.95)
+        images.append(render_scene(Scene(nodes=[Node("cube", cube, mat), Node("edges", edges, dark)], camera=cam,
+                                         lights=[light],
+                                         background=(1, 1, 1)), 192, 192, samples=4))
+    return tile(images, ["(a) perspective view", "(b) parallel view"])
