@@ -123,7 +123,8 @@ def negative(image, *, tile: int | None = None) -> np.ndarray:
 
 
 def grayscale(image, weights: str | Sequence[float] = "average", *, tile: int | None = None) -> np.ndarray:
-    """Section 9.1.3: r = g = b = the weighted mean (``"average"``: the book's 1/3 each; ``"rec709"``)."""
+    """Section 9.1.3: r = g = b = the mean of r, g, b: by default (``"average"``) the book's plain average,
+    1/3 each; ``"rec709"`` or three numbers for a weighted mean."""
     return _run([image], [Grayscale(weights)], tile)
 
 

@@ -75,6 +75,39 @@ def test_warp_with_a_displacement_file(files, capsys):
     assert np.abs(out[:, 2:].astype(int) - a[:, :-2]).max() <= 1
 
 
+def _checker(size: int = 64, square: int = 8) -> np.ndarray:
+    ys, xs = np.mgrid[0:size, 0:size] // square
+    return np.repeat(((ys + xs) % 2 * 255).astype(np.uint8)[..., None], 3, axis=2)
+
+
+@pytest.mark.parametrize("n", range(2, 9))
+def test_ripple_warp_moves_the_image_on_every_grid(tmp_path, capsys, n):
+    """Issue 17: on a 4x4 grid (vertices at t = k/4) a phase-free ripple was zero at every vertex."""
+    a = _checker()
+    write_image(tmp_path / "c.png", a)
+    for grid in (f"{n}x{n}", f"{n}x{n + 1}"):
+        code, err = cli(capsys, "image", "warp", "--grid", grid, tmp_path / "c.png", "-o", tmp_path / "w.png")
+        assert code == 0, err
+        moved = np.abs(read_image(tmp_path / "w.png").astype(int) - a).max(axis=2) > 10
+        assert moved.mean() > 0.05, (grid, moved.mean())
+        code, err = cli(capsys, "image", "chain", tmp_path / "c.png", "-o", tmp_path / "s.png", f"warp:ripple:{grid}")
+        assert code == 0, err
+        np.testing.assert_array_equal(read_image(tmp_path / "s.png"), read_image(tmp_path / "w.png"))
+
+
+@pytest.mark.parametrize("args", [["warp", "--grid", "1x4"], ["warp", "--grid", "6x1"],
+                                  ["chain", "warp:ripple:1x1"]])
+def test_a_grid_the_ripple_cannot_move_says_why(files, capsys, args):
+    tmp = files[0]
+    if args[0] == "chain":
+        code, err = cli(capsys, "image", "chain", tmp / "a.png", "-o", tmp / "out.png", *args[1:])
+    else:
+        code, err = cli(capsys, "image", *args, tmp / "a.png", "-o", tmp / "out.png")
+    assert code == 2
+    assert err.count("\n") == 1 and "no inner vertex to move" in err and "at least 2x2" in err, err
+    assert not (tmp / "out.png").exists()
+
+
 def test_even_kernel_is_accepted_with_a_note(files, capsys):
     tmp, a, _ = files
     code, err = cli(capsys, "image", "convolve", "--kernel", "1,1,1,1;1,1,1,1", "--normalize", tmp / "a.png",

@@ -34,6 +34,19 @@ def test_ripple_keeps_the_border():
     assert np.abs(d).max() > 0.5
 
 
+def test_ripple_moves_an_inner_vertex_of_every_grid():
+    """Issue 17: without a phase the two waves are zero at every vertex of a 4x4 (or 2x2, 1xN) grid."""
+    for cols in range(2, 33):
+        for rows in (2, 3, 4, cols):
+            d = ripple((cols, rows), (64, 64))
+            assert np.abs(d).max() > 0.5 * 0.03 * 64, (cols, rows)  # half the amplitude or more somewhere
+    for grid in ((1, 4), (6, 1), (1, 1)):
+        with pytest.raises(ParameterError, match="no inner vertex to move"):
+            ripple(grid, (64, 64))
+        with pytest.raises(ParameterError, match="at least 2x2"):
+            make_pass(("warp", "ripple", f"{grid[0]}x{grid[1]}"))
+
+
 def test_parse_grid_and_scaled_size():
     assert parse_grid("16x8") == (16, 8)
     assert parse_grid((3, 4)) == (3, 4)

@@ -529,5 +529,5 @@ class Viewer(App):
             by_param.setdefault(name, []).append(ev.describe_char(key))
         for name, keys in by_param.items():
             label = self.scene.params[name].label or name
-            rows.append((" / ".join(keys), f"{label} − / +"))
+            rows.append((" / ".join(keys), f"{label} - / +"))  # ASCII: the overlay font has no U+2212
         return rows

@@ -19,6 +19,7 @@ the status overlay (a failed live reload: file:line and message).
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 import time as _time
@@ -27,9 +28,11 @@ from typing import Any
 from ..errors import ContextError
 from . import events as ev
 from .app import App
+from .hud import hud_text
 from .menus import Menu
 
 HELP_HINT = "use `sintesis render` to render images without a display"
+HELP_TITLE = "Keys (F1 to close)"
 
 
 def _glfw():
@@ -271,27 +274,63 @@ class Window:
         write_image(app.screenshot_path, read_window((fw, fh)))
         app.out(f"saved: {app.screenshot_path}")
 
+    # The overlays are sized from the text they show in this very frame (imgui's auto-resize
+    # sizes a window from the previous frame's content: a line that has just grown, such as a
+    # frame rate that gained a digit, was clipped, and stayed clipped while the window idled),
+    # and every string goes through hud_text, so no character is one the font lacks.
+    def _text_sizes(self, lines: list[str], wrap: float = -1.0) -> list[tuple[float, float]]:
+        out = []
+        for line in lines:
+            size = self.imgui.calc_text_size(line, False, wrap)
+            out.append((float(size.x), float(size.y)))
+        return out
+
+    def _begin_fitted(self, name: str, content: tuple[float, float], pos: tuple[float, float],
+                      pivot: tuple[float, float], alpha: float, flags: int, title: bool = False) -> None:
+        """Begin an overlay window exactly as big as ``content`` (width, height of what it will show).
+
+        ``title``: the window has a title bar, and ``name`` is its title.
+        """
+        imgui = self.imgui
+        style = imgui.get_style()
+        w = content[0] + 2.0 * style.window_padding.x
+        h = content[1] + 2.0 * style.window_padding.y
+        if title:  # a title bar: one frame height, and the title's own width
+            h += imgui.get_frame_height()
+            w = max(w, self._text_sizes([name])[0][0] + 2.0 * style.frame_padding.x)
+        imgui.set_next_window_pos(imgui.ImVec2(*pos), 0, imgui.ImVec2(*pivot))
+        imgui.set_next_window_size(imgui.ImVec2(float(math.ceil(w)) + 1.0, float(math.ceil(h)) + 1.0))
+        imgui.set_next_window_bg_alpha(alpha)
+        # always_auto_resize too: the size set here wins, and the window may be smaller than
+        # style.window_min_size (a one-line box keeps its padding even all round).
+        imgui.begin(name, None, flags | imgui.WindowFlags_.always_auto_resize)
+
+    def _lines_height(self, sizes: list[tuple[float, float]]) -> float:
+        return sum(h for _, h in sizes) + max(0, len(sizes) - 1) * self.imgui.get_style().item_spacing.y
+
     def _draw_gui(self) -> None:
         imgui, app = self.imgui, self.app
-        overlay = imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.always_auto_resize | \
-            imgui.WindowFlags_.no_inputs | imgui.WindowFlags_.no_saved_settings | \
-            imgui.WindowFlags_.no_focus_on_appearing | imgui.WindowFlags_.no_nav
+        overlay = imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.no_inputs | \
+            imgui.WindowFlags_.no_saved_settings | imgui.WindowFlags_.no_focus_on_appearing | \
+            imgui.WindowFlags_.no_nav
+        fw, fh = self.glfw.get_framebuffer_size(self.win)
         below = 6.0  # the top of the error box: under the status overlay
-        if hasattr(app, "status_lines"):
-            imgui.set_next_window_pos(imgui.ImVec2(6, 6))
-            imgui.set_next_window_bg_alpha(0.55)
-            imgui.begin("##status", None, overlay)
-            for line in app.status_lines():
-                imgui.text(line)
+        lines = [hud_text(line) for line in app.status_lines()] if hasattr(app, "status_lines") else []
+        if lines:
+            sizes = self._text_sizes(lines)
+            self._begin_fitted("##status", (max(w for w, _ in sizes), self._lines_height(sizes)), (6, 6), (0, 0),
+                               0.55, overlay)
+            for line in lines:
+                imgui.text_unformatted(line)
             below = imgui.get_window_pos().y + imgui.get_window_size().y + 4
             imgui.end()
-        errors = app.error_lines() if hasattr(app, "error_lines") else []
+        errors = [hud_text(line) for line in app.error_lines()] if hasattr(app, "error_lines") else []
         if errors:
-            fw, _ = self.glfw.get_framebuffer_size(self.win)
-            imgui.set_next_window_pos(imgui.ImVec2(6, below))
-            imgui.set_next_window_bg_alpha(0.8)
-            imgui.begin("##errors", None, overlay)
-            imgui.push_text_wrap_pos(max(60.0, fw - 24.0))  # long lines wrap inside the window
+            wrap_at = max(60.0, fw - 24.0)  # long lines wrap inside the window
+            sizes = self._text_sizes(errors, wrap_at - imgui.get_style().window_padding.x)
+            self._begin_fitted("##errors", (max(w for w, _ in sizes), self._lines_height(sizes)), (6, below), (0, 0),
+                               0.8, overlay)
+            imgui.push_text_wrap_pos(wrap_at)
             for i, line in enumerate(errors):  # unformatted: a message's own % signs stay text
                 imgui.push_style_color(imgui.Col_.text, imgui.ImVec4(1.0, 0.85, 0.4, 1.0) if i == 0 else
                                        imgui.ImVec4(1.0, 0.45, 0.4, 1.0))
@@ -299,29 +338,28 @@ class Window:
                 imgui.pop_style_color()
             imgui.pop_text_wrap_pos()
             imgui.end()
-        line = app.param_line() if hasattr(app, "param_line") else ""
+        line = hud_text(app.param_line()) if hasattr(app, "param_line") else ""
         if line:
-            fw, fh = self.glfw.get_framebuffer_size(self.win)
-            imgui.set_next_window_pos(imgui.ImVec2(6, fh - 6), 0, imgui.ImVec2(0.0, 1.0))
-            imgui.set_next_window_bg_alpha(0.55)
-            imgui.begin("##params", None, overlay)
-            imgui.text(line)
+            sizes = self._text_sizes([line])
+            self._begin_fitted("##params", sizes[0], (6, fh - 6), (0.0, 1.0), 0.55, overlay)
+            imgui.text_unformatted(line)
             imgui.end()
         if getattr(app, "show_help", False):
-            fw, fh = self.glfw.get_framebuffer_size(self.win)
-            imgui.set_next_window_pos(imgui.ImVec2(fw / 2, fh / 2), 0, imgui.ImVec2(0.5, 0.5))
-            imgui.set_next_window_bg_alpha(0.85)
-            imgui.begin("Keys (F1 to close)", None, imgui.WindowFlags_.always_auto_resize |
-                        imgui.WindowFlags_.no_inputs | imgui.WindowFlags_.no_saved_settings |
-                        imgui.WindowFlags_.no_collapse)
-            if imgui.begin_table("##keys", 2):
-                for k, what in app.help_lines():
-                    imgui.table_next_row()
-                    imgui.table_next_column()
-                    imgui.text(k)
-                    imgui.table_next_column()
-                    imgui.text(what)
-                imgui.end_table()
+            rows = [(hud_text(k), hud_text(what)) for k, what in app.help_lines()]
+            keys, whats = self._text_sizes([k for k, _ in rows]), self._text_sizes([w for _, w in rows])
+            gap = 2.0 * imgui.get_style().item_spacing.x
+            key_w = max((w for w, _ in keys), default=0.0)
+            what_w = max((w for w, _ in whats), default=0.0)
+            self._begin_fitted(HELP_TITLE, (key_w + gap + what_w, self._lines_height(keys)), (fw / 2, fh / 2),
+                               (0.5, 0.5), 0.85,
+                               imgui.WindowFlags_.no_inputs | imgui.WindowFlags_.no_saved_settings |
+                               imgui.WindowFlags_.no_collapse | imgui.WindowFlags_.no_resize |
+                               imgui.WindowFlags_.no_scrollbar, title=True)
+            column = imgui.get_style().window_padding.x + key_w + gap
+            for k, what in rows:
+                imgui.text_unformatted(k)
+                imgui.same_line(column)
+                imgui.text_unformatted(what)
             imgui.end()
         self._draw_menu()
 
@@ -366,11 +404,11 @@ class Window:
             if e.separator:
                 imgui.separator()
             elif e.submenu is not None:
-                if imgui.begin_menu(e.label):
+                if imgui.begin_menu(hud_text(e.label)):
                     sub = self._menu_items(e.submenu)
                     chosen = chosen or sub
                     imgui.end_menu()
-            elif imgui.menu_item_simple(e.label):
+            elif imgui.menu_item_simple(hud_text(e.label)):
                 chosen = (menu, e)
         return chosen
 

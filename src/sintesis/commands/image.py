@@ -43,9 +43,13 @@ def add_parser(sub) -> None:
     _io(e)
     e = effects.add_parser("negative", help="one minus the colour (section 9.1.2)")
     _io(e)
-    e = effects.add_parser("grayscale", aliases=["greyscale"], help="weighted mean of r, g, b (section 9.1.3)")
+    e = effects.add_parser("grayscale", aliases=["greyscale"],
+                           help="r = g = b = the plain average of r, g, b (section 9.1.3), or Rec. 709 luma",
+                           description="Grey levels, section 9.1.3: by default r = g = b = (r + g + b) / 3, the "
+                                       "book's plain average; --weights rec709 takes the weighted mean "
+                                       "0.2126 r + 0.7152 g + 0.0722 b instead.")
     e.add_argument("--weights", default="average", choices=["average", "rec709"],
-                   help="average (the book's 1/3 each) or rec709 (0.2126, 0.7152, 0.0722)")
+                   help="average (default: the book's 1/3 each) or rec709 (0.2126, 0.7152, 0.0722)")
     _io(e)
     e = effects.add_parser("blend", help="mix two images, a·(1−alpha) + b·alpha (Listing 9.2)")
     e.add_argument("--alpha", type=float, default=0.5, help="in [0, 1] (default 0.5)")
@@ -76,7 +80,8 @@ def add_parser(sub) -> None:
     e.add_argument("--center", default="0.5,0.5", help="fraction of width,height (default 0.5,0.5)")
     _io(e)
     e = effects.add_parser("warp", help="distort with a displaced grid mesh (Figure 9.5)")
-    e.add_argument("--grid", default=None, help="COLSxROWS cells (default 16x16, or the displacement file's)")
+    e.add_argument("--grid", default=None,
+                   help="COLSxROWS cells (default 16x16, or the displacement file's; the ripple needs 2x2 or more)")
     w = e.add_mutually_exclusive_group()
     w.add_argument("--displace", metavar="FILE",
                    help="per-vertex offsets in pixels: .npy (rows+1, cols+1, 2) or text 'dx dy' per vertex")

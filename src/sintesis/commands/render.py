@@ -20,6 +20,7 @@ Live preview for an editor that shows a PNG (see ``WATCH_HELP``)::
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from ._args import size
@@ -71,13 +72,35 @@ def add_parser(sub) -> None:
     p.set_defaults(func=run)
 
 
+def note(command: str, line: str | None) -> None:
+    """A note for the user (not an error): one line on stderr, ``sintesis COMMAND: note: …``."""
+    if line:
+        print(f"sintesis {command}: note: {line}", file=sys.stderr, flush=True)
+
+
+def _probe_samples(requested: int | None) -> str | None:
+    """What a render target of ``requested`` samples gets from this machine's driver, as a note (or None)."""
+    if requested is None or requested <= 1:
+        return None
+    from ..errors import SintesisError
+    from ..gl.context import get_context
+    from ..gl.target import RenderTarget
+    try:
+        with RenderTarget(get_context(), 1, 1, samples=requested) as probe:
+            return probe.samples_note
+    except SintesisError:
+        return None  # the render itself will say what is wrong
+
+
 def _single(args) -> int:
     from ..images import write_image
-    from ..render import render_scene
+    from ..render import Renderer
     from ..scene import load_scene
     scene = load_scene(args.scene, args.set, allow_outside=args.allow_outside)
     w, h = args.size or scene.size
-    image = render_scene(scene, w, h, samples=args.samples, time=args.time)
+    with Renderer(w, h, scene.samples if args.samples is None else args.samples) as r:
+        note("render", r.target.samples_note)  # fewer samples than asked: said, and the render goes on
+        image = r.render(scene, time=args.time)
     write_image(args.output, image)
     print(f"{args.output} ({w}x{h})")
     return 0
@@ -214,6 +237,8 @@ def run(args) -> int:
     fps = args.fps if args.fps is not None else (anim.fps if anim is not None and anim.fps else 24.0)
     job = FrameJob(str(args.scene), tuple(args.set), args.allow_outside, args.size, args.samples, float(fps))
     progress = True if args.progress else None
+    if not args.scheduler:  # frames drawn on this machine: its driver decides the samples they get
+        note("render", _probe_samples(scene.samples if args.samples is None else args.samples))
     if args.workers is not None or args.scheduler:
         from ..animation.distributed import render_distributed
         report = render_distributed(job, frames, args.output, workers=args.workers, scheduler=args.scheduler,

@@ -45,5 +45,8 @@ def run(args) -> int:
     # --allow-outside), keeping the camera; an error is shown in the window while the last good scene stays.
     viewer = Viewer(scene, w, h, screenshot=args.screenshot, loader=load, err=err)  # checks keys and menu first
     window = Window(viewer, samples=samples)
+    if window.renderer is not None:
+        from .render import note
+        note("view", window.renderer.target.samples_note)  # fewer samples than asked: said, the window opens
     print(f"viewing {args.scene} ({w}x{h}); F1 for keys, Esc to quit", flush=True)
     return window.run(max_seconds=args.max_seconds)

@@ -139,7 +139,7 @@ def figure_9_5() -> np.ndarray:
     from ..passes.image.geometric import ripple
     size, grid = 82, (12, 12)
     a = photo("astronaut", size)
-    d = ripple(grid, (size, size), amplitude=0.08, waves=1.5)
+    d = ripple(grid, (size, size), amplitude=0.08, waves=1.5, phase=0.0)
     return tile([a, _mesh_picture(d, grid, size), imaging.warp(a, d, grid)],
                 ["original", "mesh", "warped"])
 

@@ -165,6 +165,15 @@ def register_primitive(name: str, factory: Callable[..., Mesh]) -> None:
     PRIMITIVES[name] = factory
 
 
+def is_primitive(name) -> bool:
+    """Whether ``name`` is a built-in mesh: a primitive here or one another package registers (the teapot)."""
+    if not isinstance(name, str):
+        return False
+    if name not in PRIMITIVES:
+        _load_plugins()
+    return name in PRIMITIVES
+
+
 def make_primitive(name: str, **params) -> Mesh:
     """A primitive mesh by name (``cube``, ``sphere``, ``torus``, …, ``teapot``) with its parameters."""
     if name not in PRIMITIVES:

@@ -102,8 +102,26 @@ def read_texture(texture: moderngl.Texture) -> np.ndarray:
     return np.frombuffer(texture.read(alignment=1), dtype=np.uint8).reshape(h, w, texture.components).copy()
 
 
+def samples_note(requested: int, obtained: int, max_samples: int | None = None) -> str | None:
+    """One line saying the driver gave fewer multisamples than asked, or None when it gave enough.
+
+    Asking for 0 or 1 sample means no multisampling: never a shortfall. The
+    driver may give more than asked (moderngl rounds up to a power of two).
+    """
+    if requested <= 1 or obtained >= requested:
+        return None
+    limit_text = f" (GL_MAX_SAMPLES = {max_samples})" if max_samples is not None else ""
+    got = f"with {obtained} samples" if obtained > 1 else "without multisampling"
+    return f"{requested} samples asked for, this OpenGL driver gives {max(obtained, 1)}{limit_text}: rendering {got}"
+
+
 class RenderTarget:
-    """An offscreen framebuffer the size of the image, with its own resolve target."""
+    """An offscreen framebuffer the size of the image, with its own resolve target.
+
+    ``requested_samples`` is what was asked for, ``samples`` what the driver gave
+    (0: single-sampled), ``max_samples`` the driver's GL_MAX_SAMPLES and
+    ``samples_note`` a line saying so when it gave fewer than asked (else None).
+    """
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int, samples: int = 0,
                  dtype: str = "f1"):
@@ -118,7 +136,7 @@ class RenderTarget:
         max_samples = ctx.info["GL_MAX_SAMPLES"]
         if samples < 0:
             raise ParameterError(f"samples must be ≥ 0, got {samples}")
-        self.requested_samples = samples
+        self.requested_samples, self.max_samples = samples, int(max_samples)
         # moderngl takes powers of two; the driver may give more than asked (read back below).
         self.samples = min(1 << (samples - 1).bit_length(), max_samples) if samples > 1 else 0
         self.ctx, self.size, self.dtype = ctx, (width, height), dtype
@@ -130,6 +148,11 @@ class RenderTarget:
             self.release()
             raise ContextError(f"cannot allocate a {width}x{height} render target "
                                f"(samples={self.samples}): {' '.join(str(exc).split())}") from None
+
+    @property
+    def samples_note(self) -> str | None:
+        """A line for the user when the driver gave fewer samples than asked (None otherwise)."""
+        return samples_note(self.requested_samples, self.samples, self.max_samples)
 
     def _allocate(self, width: int, height: int) -> None:
         ctx = self.ctx

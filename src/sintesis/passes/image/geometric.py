@@ -185,17 +185,35 @@ def grid_indices(grid: tuple[int, int]) -> np.ndarray:
     return np.stack([a, b, d, a, d, c], axis=-1).reshape(-1).astype(np.uint32)
 
 
-def ripple(grid: tuple[int, int], size: tuple[int, int], amplitude: float = 0.03, waves: float = 2.0) -> np.ndarray:
+RIPPLE_PHASE = math.pi / 4  # never a multiple of π at grid vertices for the default waves: see ripple()
+
+
+def check_ripple_grid(grid: tuple[int, int]) -> None:
+    """The ripple moves only inner vertices (the border stays put): it needs at least 2 × 2 cells."""
+    cols, rows = grid
+    if cols < 2 or rows < 2:
+        raise ParameterError(f"warp ripple: a {cols}x{rows} grid has no inner vertex to move (the border stays put); "
+                             "use at least 2x2 cells")
+
+
+def ripple(grid: tuple[int, int], size: tuple[int, int], amplitude: float = 0.03, waves: float = 2.0,
+           phase: float = RIPPLE_PHASE) -> np.ndarray:
     """Built-in warp: sine waves across the image, ``amplitude`` a fraction of the shorter side.
 
     The waves fade out towards the border, so the mesh still covers the frame.
+    Vertex k of n along a side sits at t = k / n, where a wave without
+    ``phase`` is sin(2π · waves · k / n): zero at every vertex when 2 · waves / n
+    is a whole number (4 × 4 cells with two waves), and the image would not
+    move. The default phase of π/4 leaves at least one vertex of every grid of
+    2 × 2 cells or more at 0.7 of the amplitude or more (with two waves).
     """
+    check_ripple_grid(grid)
     v = grid_vertices(grid, size)
     w, h = size
     u, t = v[..., 0] / w, v[..., 1] / h
     envelope = np.sin(np.pi * u) * np.sin(np.pi * t)
     a = amplitude * min(w, h) * envelope
-    return np.stack([a * np.sin(2 * np.pi * waves * t), a * np.sin(2 * np.pi * waves * u)], axis=-1)
+    return np.stack([a * np.sin(2 * np.pi * waves * t + phase), a * np.sin(2 * np.pi * waves * u + phase)], axis=-1)
 
 
 WARP_FUNCTIONS = {"ripple": ripple}
@@ -352,6 +370,8 @@ class Warp(Pass):
         if isinstance(self.displacement, str):
             if self.displacement not in WARP_FUNCTIONS:
                 raise ParameterError(f"warp function {self.displacement!r}: expected one of {', '.join(WARP_FUNCTIONS)}")
+            if self.displacement == "ripple":
+                check_ripple_grid(self.grid)  # before any drawing: a grid the ripple cannot move says so
         elif self.displacement is not None:
             self.displacement, self.grid = check_displacement(self.displacement, self.grid)
 
