@@ -16,8 +16,14 @@ def add_parser(sub) -> None:
 
 def run(args) -> int:
     from ..geometry import load_mesh, make_primitive, stripify
-    from ..geometry.primitives import PRIMITIVES
-    mesh = make_primitive(str(args.file)) if str(args.file) in PRIMITIVES else load_mesh(args.file)
+    from ..geometry.primitives import is_primitive
+    name = str(args.file)
+    # As a scene's ``mesh = "…"``: a built-in name (the teapot too), else a file; a bare word that is
+    # neither (no suffix, no folder, no such file) is a misspelt name, and the error lists the names.
+    if is_primitive(name) or not (args.file.exists() or "." in name or "/" in name):
+        mesh = make_primitive(name)
+    else:
+        mesh = load_mesh(args.file)
     rep = mesh.edge_report()
     lo, hi = mesh.bounds()
     print(f"file            {args.file}")
@@ -26,10 +32,25 @@ def run(args) -> int:
     print(f"attributes      {', '.join(mesh.attributes)}")
     print(f"winding         {'consistent' if rep['consistent'] else 'INCONSISTENT'}"
           f" ({rep['inconsistent_edges']} edges traversed twice the same way)")
+    # Exercise 2.1's questions, by name: which edges and triangles, which way round, where the border runs.
+    from ..geometry.topology import report_lines
+    details = report_lines(mesh)
+    for label, text in details:
+        if label != "border":
+            print(f"{label:<16}{text}")
     print(f"closed          {'yes' if rep['closed'] else 'no'} ({rep['boundary_edges']} boundary edges, "
           f"{rep['nonmanifold_edges']} non-manifold)")
+    for label, text in details:
+        if label == "border":
+            print(f"{label:<16}{text}")
     print(f"bounds          [{lo[0]:.4g}, {lo[1]:.4g}, {lo[2]:.4g}] – [{hi[0]:.4g}, {hi[1]:.4g}, {hi[2]:.4g}]")
     if args.strips:
-        _, count = stripify(mesh)
-        print(f"strips          {count} (for {mesh.triangle_count} triangles)")
+        # Exercise 2.2: how many strips, whether fewer are impossible, and (for a small mesh) the strips.
+        from ..geometry.strips import find_strips
+        found = find_strips(mesh)
+        proof = "; the fewest possible" if found.exact else "; greedy: fewer may exist"
+        print(f"strips          {found.count} (for {mesh.triangle_count} triangles{proof})")
+        if mesh.triangle_count <= 24:
+            for k, s in enumerate(found.strips, 1):
+                print(f"{'':16}{k}: {' '.join(str(v + 1) for v in s)}")
     return 0

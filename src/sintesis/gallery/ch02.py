@@ -21,10 +21,61 @@ def _render(scene, w=128, h=128):
     return render_scene(scene, w, h)
 
 
-@entry("exercise-2.1", "The OBJ cube of Exercise 2.1, with its edges", spec=("C2.1", "C2.4", "C2.7"), chapter=2,
-       source="Exercise 2.1")
+def _numbers(image: np.ndarray, camera, points, names, size: int = 11, hidden=()) -> np.ndarray:
+    """Write each name beside its 3D point as ``camera`` projects it (vertex numbers on a figure);
+    the points listed in ``hidden`` (behind the object) get grey numbers."""
+    from PIL import Image, ImageDraw
+    from .compose import _font
+    img = np.asarray(image)[..., :3]
+    h, w = img.shape[:2]
+    pts = np.c_[np.asarray(points, float), np.ones(len(points))]
+    clip = pts @ (camera.projection_matrix(w / h) @ camera.view_matrix()).T
+    xy = (clip[:, :2] / clip[:, 3:4] * [0.5, -0.5] + 0.5) * [w, h]
+    centre = xy.mean(axis=0)
+    canvas = Image.fromarray(np.ascontiguousarray(img))
+    draw, font = ImageDraw.Draw(canvas), _font(size)
+    for k, ((x, y), name) in enumerate(zip(xy, names)):
+        d = np.array([x, y]) - centre
+        x, y = np.array([x, y]) + 9 * d / max(float(np.linalg.norm(d)), 1e-6)  # outwards from the middle
+        ink = (150, 150, 150) if k in hidden else (0, 0, 0)
+        draw.text((x, y), str(name), fill=ink, font=font, anchor="mm", stroke_width=2, stroke_fill=(255, 255, 255))
+    return np.asarray(canvas)
+
+
+def _book_object():
+    from ..geometry import load_mesh
+    from . import scene_path
+    return load_mesh(scene_path("meshes/cube.obj"))
+
+
+def _front_and_back(mesh, camera) -> np.ndarray:
+    """``mesh`` with the front of each face (its vertices counter-clockwise towards the eye) blue,
+    its back red: drawn twice with back faces culled, once as wound and once wound the other way."""
+    from ..geometry import Mesh
+    from ..scene import Light, Material, Node, Scene
+    turned = Mesh({"position": mesh.positions}, mesh.triangles()[:, [0, 2, 1]].reshape(-1), name="back")
+    nodes = [Node("front", mesh.with_flat_normals(), Material(color=(0.25, 0.5, 0.95), shading="phong",
+                                                              wireframe=(0, 0, 0))),
+             Node("back", turned.with_flat_normals(), Material(color=(0.95, 0.3, 0.25), shading="phong",
+                                                               wireframe=(0, 0, 0)))]
+    sx, _, sz = np.sign(np.subtract(camera.eye, camera.target))
+    light = Light(direction=(-0.8 * sx, -1.2, -1.0 * sz), La=(0.4, 0.4, 0.4))  # from above, on the eye's side
+    return _render(Scene(nodes=nodes, camera=camera, lights=[light], background=(1, 1, 1)), 150, 150)
+
+
+@entry("exercise-2.1", "The object of Exercise 2.1: a cube with no top; the face z = 1 is wound the other way "
+       "(front faces blue, back faces red)", spec=("C2.1", "C2.3", "C2.4", "C2.7"), chapter=2, source="Exercise 2.1")
 def exercise_2_1() -> np.ndarray:
-    return render_file("exercise_2_1.toml", (192, 192))
+    from ..scene import load_scene
+    from . import scene_path
+    book = _book_object()
+    numbers = range(1, book.vertex_count + 1)
+    camera = load_scene(scene_path("exercise_2_1.toml")).camera
+    behind = camera.with_(eye=(1 - camera.eye[0], camera.eye[1], 1 - camera.eye[2]))
+    drawn = _numbers(render_file("exercise_2_1.toml", (150, 150)), camera, book.positions, numbers)
+    front = _numbers(_front_and_back(book, camera), camera, book.positions, numbers)
+    back = _numbers(_front_and_back(book, behind), behind, book.positions, numbers)
+    return tile([drawn, front, back], ["both sides lit", "front blue, back red", "the same, from behind"])
 
 
 @entry("exercise-2.3", "Interpolated vertex colours (Exercise 2.3)", spec=("C2.8",), chapter=2, source="Exercise 2.3")
@@ -77,31 +128,93 @@ def primitive_modes() -> np.ndarray:
     return tile(imgs, labels, cols=4)
 
 
-@entry("exercise-2.2-strips", "Triangle strips of a sphere (Exercise 2.2), one colour per strip", spec=("C2.5",),
-       chapter=2, source="Exercise 2.2")
-def strips() -> np.ndarray:
-    from ..geometry import Mesh, make_primitive, stripify
+def _strips_mesh(mesh, strips: list[list[int]], rng) -> "Mesh":
+    """The strips as one GL_TRIANGLE_STRIP mesh with primitive restart, a colour per strip
+    (the vertices are duplicated strip by strip)."""
+    from ..geometry import Mesh
     from ..geometry.mesh import RESTART
-    sphere = make_primitive("sphere", segments=16, rings=8)
-    st, count = stripify(sphere)
-    # Give each strip its own colour: duplicate the vertices strip by strip.
+    attrs = {k: [] for k in mesh.attributes}
+    col, idx, base = [], [], 0
+    palette = [(0.98, 0.72, 0.35), (0.45, 0.68, 0.98), (0.62, 0.9, 0.5), (0.9, 0.55, 0.8)]
+    for k, s in enumerate(strips):
+        c = palette[k] if len(strips) <= len(palette) else rng.uniform(0.3, 1.0, 3)
+        for name in attrs:
+            attrs[name].append(mesh.attributes[name][s])
+        col.append(np.tile(c, (len(s), 1)))
+        idx += list(range(base, base + len(s))) + [RESTART]
+        base += len(s)
+    attrs = {k: np.concatenate(v) for k, v in attrs.items()}
+    attrs["color"] = np.concatenate(col)
+    return Mesh(attrs, np.array(idx[:-1], dtype=np.uint32), "triangle_strip", restart=True)
+
+
+def _strip_paths(mesh, strips: list[list[int]], sides: tuple[float, ...], width: float = 0.022) -> list:
+    """Each strip's path as a thin black ribbon on the surface: from the centre of each triangle over
+    the middle of the edge it shares with the next, with a square where the strip starts. It is lifted a
+    little off the faces, to the front (+1 in ``sides``), the back (−1) or both."""
+    from ..geometry import Mesh
+    from ..scene import Material, Node
+    p = mesh.positions.astype(np.float64)
+    quads = []
+
+    def ribbon(a, b, n, side, w=width):
+        across = np.cross(n, b - a)
+        across *= w / max(float(np.linalg.norm(across)), 1e-12)
+        lift = side * 0.012 * n
+        quads.append([a - across + lift, a + across + lift, b + across + lift, b - across + lift])
+
+    for s in strips:
+        tri = [s[i:i + 3] for i in range(len(s) - 2)]
+        centre = [p[t].mean(axis=0) for t in tri]
+        normal = []
+        for i, t in enumerate(tri):
+            n = np.cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]) * (-1 if i % 2 else 1)  # odd ones read backwards
+            normal.append(n / np.linalg.norm(n))
+        for side in sides:
+            e1 = p[tri[0][1]] - p[tri[0][0]]
+            e1 *= 0.06 / np.linalg.norm(e1)
+            e2 = np.cross(normal[0], e1)
+            c = centre[0] + side * 0.012 * normal[0]
+            quads.append([c - e1 - e2, c + e1 - e2, c + e1 + e2, c - e1 + e2])  # a square where it starts
+            for i in range(len(tri) - 1):
+                mid = (p[s[i + 1]] + p[s[i + 2]]) / 2  # the edge triangles i and i + 1 share
+                ribbon(centre[i], mid, normal[i], side)
+                ribbon(mid, centre[i + 1], normal[i + 1], side)
+    q = np.array(quads).reshape(-1, 3)
+    idx = (np.arange(len(quads))[:, None] * 4 + [0, 1, 2, 0, 2, 3]).reshape(-1)
+    return [Node("strip paths", Mesh({"position": q}, idx), Material(color=(0, 0, 0), double_sided=True))]
+
+
+@entry("exercise-2.2-strips", "Exercise 2.2: the fewest triangle strips, one colour per strip, each with its path "
+       "(a square where it starts) — 3 for the book's object, 1 of 14 vertices for a closed cube; a sphere",
+       spec=("C2.5",), chapter=2, source="Exercise 2.2")
+def strips() -> np.ndarray:
+    from ..geometry import load_mesh, make_primitive
+    from ..geometry.strips import find_strips
+    from ..scene import Material, Node, Scene, load_scene
+    from . import scene_path
     rng = np.random.default_rng(7)
-    runs = np.split(st.indices, np.nonzero(st.indices == RESTART)[0])
-    pos, nor, col, idx = [], [], [], []
-    base = 0
-    for run in runs:
-        run = run[run != RESTART]
-        c = rng.uniform(0.2, 1.0, 3)
-        pos.append(sphere.positions[run])
-        nor.append(sphere.attributes["normal"][run])
-        col.append(np.tile(c, (len(run), 1)))
-        idx += list(range(base, base + len(run))) + [RESTART]
-        base += len(run)
-    m = Mesh({"position": np.concatenate(pos), "normal": np.concatenate(nor), "color": np.concatenate(col)},
-             np.array(idx[:-1], dtype=np.uint32), "triangle_strip", restart=True)
-    from . import compose
-    img = _render(_lit_scene(m, shading="gouraud", eye=(2.0, 2.2, 2.6)), 160, 160)
-    return compose.label(img, f"{count} strips for {sphere.triangle_count} triangles")
+    camera = load_scene(scene_path("exercise_2_1.toml")).camera
+    imgs, labels = [], []
+    for mesh, open_top in ((_book_object(), True), (load_mesh(scene_path("meshes/closed_cube.obj")), False)):
+        found = find_strips(mesh)
+        cam = camera if open_top else camera.with_(target=(0.0, -0.05, 0.0),
+                                                   eye=tuple(np.subtract(camera.eye, camera.target)))
+        faces = Node(mesh.name, _strips_mesh(mesh, found.strips, rng),
+                     Material(shading="unlit", double_sided=open_top, wireframe=(0.5, 0.5, 0.5)))
+        paths = _strip_paths(mesh, found.strips, (1.0, -1.0) if open_top else (1.0,))
+        img = _render(Scene(nodes=[faces, *paths], camera=cam, background=(1, 1, 1)), 150, 150)
+        # A closed cube hides the corner farthest from the eye: its number is greyed.
+        far = int(np.argmax(np.linalg.norm(mesh.positions - np.array(cam.eye), axis=1)))
+        imgs.append(_numbers(img, cam, mesh.positions, range(1, mesh.vertex_count + 1),
+                             hidden=() if open_top else (far,)))
+        labels.append(f"{mesh.name}.obj: {found.count} strip{'s' if found.count != 1 else ''}")
+    sphere = make_primitive("sphere", segments=16, rings=8)
+    found = find_strips(sphere)
+    m = _strips_mesh(sphere, found.strips, rng)
+    imgs.append(_render(_lit_scene(m, shading="gouraud", eye=(2.0, 2.2, 2.6)), 150, 150))
+    labels.append(f"sphere: {found.count} for {sphere.triangle_count} triangles")
+    return tile(imgs, labels)
 
 
 @entry("listing-2.3-program", "Listing 2.3 as a program file (book:listing-2.3): position and colour attributes, "
