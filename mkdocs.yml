@@ -93,6 +93,7 @@ nav:
       - 11 Curves and surfaces: tutorial/11-curves.md
       - 12 Animation: tutorial/12-animation.md
       - Write your own shaders: tutorial/shaders.md
+      - Teaching overlays: tutorial/overlays.md
   - Book map: book-map.md
   - Gallery: gallery.md
   - Notebooks: notebooks.md

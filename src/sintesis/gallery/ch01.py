@@ -59,3 +59,45 @@ def figure_1_2() -> np.ndarray:
               ("ch7_mirror.toml", "mirror (stencil)"), ("own_shader.toml", "a program of your own")]
     images = [render_file(name, (128, 128), time=0.5) for name, _ in scenes]
     return tile(images, [t for _, t in scenes], cols=3)
+
+
+def _pipeline_scene(mode: str, colours: bool, labels: bool):
+    """Figure 1.3's triangle (three coloured vertices) drawn as ``mode``, seen through a 2×2 ortho view."""
+    from ..scene import build_scene
+    v = [[-0.65, -0.6, 0.0], [0.65, -0.4, 0.0], [-0.05, 0.7, 0.0]]
+    mesh = {"positions": v, "colors": [[0.9, 0.1, 0.1], [0.1, 0.7, 0.1], [0.1, 0.2, 0.9]], "mode": mode}
+    doc = {"render": {"background": [1.0, 1.0, 1.0]},
+           "camera": {"projection": "ortho", "eye": [0.0, 0.0, 2.0], "target": [0.0, 0.0, 0.0], "height": 1.0},
+           "objects": [{"name": "triangle", "mesh": mesh, "shading": "unlit", "vertex_colors": colours,
+                        "color": [0.55, 0.55, 0.55]}]}
+    if labels:
+        doc["debug"] = {"labels": [{"text": f"v{i}", "at": p, "offset": off, "size": 1}
+                                   for i, (p, off) in enumerate(zip(v, ([-14, -10], [2, -10], [4, 0])))]}
+    return build_scene(doc)
+
+
+def _fragments(image: np.ndarray, k: int) -> np.ndarray:
+    """A low-resolution frame magnified k times, with the pixel grid drawn: each square is a fragment."""
+    big = np.repeat(np.repeat(image[..., :3], k, axis=0), k, axis=1).copy()
+    big[::k, :] = (np.asarray(big[::k, :], np.int16) * 3 // 4).astype(np.uint8)
+    big[:, ::k] = (np.asarray(big[:, ::k], np.int16) * 3 // 4).astype(np.uint8)
+    return big
+
+
+@entry("figure-1.3", "The pipeline's basic sequence (figure 1.3): vertices, primitive, fragments, fragment shader, "
+       "framebuffer", spec=("C13.7", "C1.3"), chapter=1, source="Figure 1.3")
+def figure_1_3() -> np.ndarray:
+    """The stages of figure 1.3 as sintesis renders them, one panel each: the vertices the vertex shader
+    outputs (labelled by the teaching overlays), the primitive they are assembled into, the fragments
+    rasterization makes (a 14×14 frame, magnified), the colours the fragment shader gives them, and the
+    framebuffer at full resolution."""
+    from ..render import render_scene
+    from .compose import tile
+    n, k = 14, 8
+    panels = [render_scene(_pipeline_scene("points", True, True), n * k, n * k),
+              render_scene(_pipeline_scene("line_loop", True, True), n * k, n * k),
+              _fragments(render_scene(_pipeline_scene("triangles", False, False), n, n), k),
+              _fragments(render_scene(_pipeline_scene("triangles", True, False), n, n), k),
+              render_scene(_pipeline_scene("triangles", True, False), n * k, n * k)]
+    return tile(panels, ["vertex shader →", "primitive →", "raster: fragments →", "fragment shader →",
+                         "framebuffer"])

@@ -83,3 +83,14 @@ def listing_3_1_program() -> np.ndarray:
        spec=("C3.1", "C3.6"), chapter=3, source="Figure 3.2")
 def figure_3_2() -> np.ndarray:
     return render_file("transformed_objects.toml", (256, 192), samples=4)
+
+
+@entry("figure-3.3", "The crane's scheme (figure 3.3): each node's local frame and name drawn by the teaching "
+       "overlays", spec=("C13.7", "C3.7"), chapter=3, source="Figure 3.3")
+def figure_3_3() -> np.ndarray:
+    """examples/scenes/debug_crane_frames.toml: the crane of Exercise 3.5 with ``[debug]`` frames and labels,
+    at its own size (the labels need the pixels)."""
+    from ..render import render_scene
+    from ..scene import load_scene
+    from . import scene_path
+    return render_scene(load_scene(scene_path("debug_crane_frames.toml")))

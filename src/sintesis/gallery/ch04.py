@@ -77,3 +77,29 @@ def figure_4_2() -> np.ndarray:
                                          lights=[light],
                                          background=(1, 1, 1)), 192, 192, samples=4))
     return tile(images, ["(a) perspective view", "(b) parallel view"])
+
+
+def _full_size(name: str) -> np.ndarray:
+    """An example scene at its own size (labelled diagrams need more than 256 pixels)."""
+    from ..render import render_scene
+    from ..scene import load_scene
+    from . import scene_path
+    return render_scene(load_scene(scene_path(name)))
+
+
+@entry("figure-4.1", "The camera's parameters (figure 4.1): eye p, target i, up, fovy and the view volume, "
+       "seen from a second camera", spec=("C13.7", "C4.1"), chapter=4, source="Figure 4.1")
+def figure_4_1() -> np.ndarray:
+    return _full_size("debug_camera.toml")
+
+
+@entry("figure-4.3", "The view volume of a parallel projection (figure 4.3): a box with left, right, bottom, top, "
+       "near, far", spec=("C13.7", "C4.1"), chapter=4, source="Figure 4.3")
+def figure_4_3() -> np.ndarray:
+    return _full_size("debug_view_volume_parallel.toml")
+
+
+@entry("figure-4.4", "The view volume of a perspective projection (figure 4.4): near, far, fovy and the aspect "
+       "of its base", spec=("C13.7", "C4.1"), chapter=4, source="Figure 4.4")
+def figure_4_4() -> np.ndarray:
+    return _full_size("debug_view_volume_perspective.toml")

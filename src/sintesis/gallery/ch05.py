@@ -139,3 +139,12 @@ def listing_5_3_program() -> np.ndarray:
     imgs = [_render(listing_sphere(program="book:listing-5.3"), 112, 112),
             _render(listing_sphere("phong"), 112, 112)]
     return tile(imgs, ["book:listing-5.3", "built-in Phong"])
+
+
+@entry("figure-5.2", "The geometry of the Phong model (figure 5.2): N, L, R and V at a point of a sphere",
+       spec=("C13.7", "C5.1"), chapter=5, source="Figure 5.2")
+def figure_5_2() -> np.ndarray:
+    """examples/scenes/debug_phong_vectors.toml: the ``[debug]`` vectors at the vertex nearest P."""
+    from ..render import render_scene
+    from ..scene import load_scene
+    return render_scene(load_scene(scene_path("debug_phong_vectors.toml")))

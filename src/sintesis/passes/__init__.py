@@ -16,12 +16,13 @@ Chapter 8 (advanced textures): :mod:`.skybox` and :mod:`.environment`
 Chapter 9: :mod:`.post` runs the image passes of :mod:`.image` on the frame.
 Chapter 12: :mod:`.animate` (shader animation, section 12.1) and
 :mod:`.particles` (section 12.3).
+Teaching overlays (C13.7): :mod:`.debug` draws the ``[debug]`` section over the scene.
 """
 
 from __future__ import annotations
 
-from . import (animate, bump, displacement, environment, lattice, oit, particles, post, reflection, shadows, skybox,
-               solid_texture, transparency)
+from . import (animate, bump, debug, displacement, environment, lattice, oit, particles, post, reflection, shadows,
+               skybox, solid_texture, transparency)
 
 #: The built-in techniques, in the order they run within each stage.
 TECHNIQUES = (
@@ -31,6 +32,7 @@ TECHNIQUES = (
     transparency.SORTED,            # transparent objects: sorted back to front (Listing 7.1)
     oit.WEIGHTED,                   # ... or weighted blended, in any order
     particles.PARTICLES,            # after the transparent objects (12.3)
+    debug.DEBUG,                    # ... then the teaching overlays of [debug], over everything (C13.7)
     post.POST_PROCESSING,           # on the finished frame (chapter 9)
     lattice.LATTICE,                # material features (chapter 8, section 12.1)
     solid_texture.SOLID_TEXTURE,

@@ -7,19 +7,20 @@ a technique with a key of its own adds its section here (one line).
 
 - :mod:`.realism`   chapters 7–8: mirrors, shadows, skybox, environment, lattice, solid textures, bump, displacement
 - :mod:`.animation` chapter 12: the ``[animation]`` timeline, ``animate`` on objects, ``[[particles]]``
+- :mod:`.debug`     the teaching overlays of ``[debug]``: axes, frames, normals, view volumes, N/L/R/V, labels
 """
 
 from __future__ import annotations
 
 from typing import Any, Mapping
 
-from . import animation, realism
+from . import animation, debug, realism
 from .section import Resolve, Section, cwd_resolve
 
 SECTIONS: tuple[Section, ...] = (
     animation.ANIMATION, animation.PARTICLES, realism.MIRRORS, realism.SHADOWS, realism.SKYBOX,
     animation.ANIMATE, realism.ENVIRONMENT, realism.LATTICE, realism.SOLID_TEXTURE, realism.BUMP,
-    realism.DISPLACEMENT,
+    realism.DISPLACEMENT, debug.DEBUG,
 )
 
 SCENE_SECTIONS: dict[str, Section] = {s.key: s for s in SECTIONS if s.place == "scene"}

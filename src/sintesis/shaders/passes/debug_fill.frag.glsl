@@ -1,0 +1,9 @@
+// Teaching overlays: a translucent face, blended over the scene.
+
+in vec4 v_color;
+out vec4 frag_color;
+
+void main()
+{
+    frag_color = v_color;
+}
