@@ -94,3 +94,48 @@ def figure_3_3() -> np.ndarray:
     from ..scene import load_scene
     from . import scene_path
     return render_scene(load_scene(scene_path("debug_crane_frames.toml")))
+
+
+@entry("figure-3.1", "A polygon and its normal n; after a non-uniform scale, M·n is no longer perpendicular and "
+       "the normal matrix's N·n is (figure 3.1, section 3.3)", spec=("C3.3", "C13.7"), chapter=3,
+       source="Figure 3.1")
+def figure_3_1() -> np.ndarray:
+    from .. import transforms as T
+    from ..render import render_scene
+    from ..scene import build_scene
+    from .compose import tile
+    # A triangle in a plane that contains the view axis, tilted 30° in XY: seen almost edge-on, like
+    # the book's drawing, with its normal n = (−sin 30°, cos 30°, 0) in the picture's plane. The right
+    # panel scales it by M = S(2, 0.5, 1): the polygon flattens, M·n leans over with it (grey), and
+    # the normal matrix N = (M⁻¹)ᵀ keeps the drawn normal perpendicular (magenta, [debug] normals).
+    a = np.radians(30.0)
+    d = np.array([np.cos(a), np.sin(a), 0.0])
+    tri = np.array([0.7 * d + [0, 0, -0.4], -0.7 * d + [0, 0, -0.4], [0.0, 0.0, 0.6]])  # wound so n faces up
+    n = np.array([-np.sin(a), np.cos(a), 0.0])
+    length = 0.7
+
+    def panel(M, wrong: bool):
+        centre = M[:3, :3] @ tri.mean(axis=0)
+        good = T.normal_matrix(M) @ n
+        tip = centre + length * good / np.linalg.norm(good)
+        objects = [{"name": "polygon", "mesh": {"positions": tri.tolist()}, "double_sided": True,
+                    "material": {"color": [0.55, 0.7, 0.95], "shading": "unlit"},
+                    "transform": [{"scale": [float(M[0, 0]), float(M[1, 1]), float(M[2, 2])]}]}]
+        labels = [{"text": "N·n" if wrong else "n", "at": tip.tolist(), "color": [0.85, 0.0, 0.85]}]
+        if wrong:  # the normal transformed like a position
+            bad = M[:3, :3] @ n
+            end = centre + length * bad / np.linalg.norm(bad)
+            objects.append({"name": "M·n", "mesh": {"positions": [centre.tolist(), end.tolist()], "mode": "lines"},
+                            "material": {"color": [0.15, 0.15, 0.15], "shading": "unlit"}})
+            labels.append({"text": "M·n", "at": end.tolist(), "color": [0.3, 0.3, 0.3]})
+        scene = {"render": {"background": [1.0, 1.0, 1.0]},
+                 "camera": {"projection": "ortho", "eye": [0.6, 0.5, 5.0], "target": [0.0, 0.0, 0.0],
+                            "height": 1.2},
+                 "objects": objects,
+                 "debug": {"normals": {"objects": ["polygon"], "kind": "face", "length": length},
+                           "labels": labels, "width": 3.0}}
+        return render_scene(build_scene(scene), 224, 224)
+
+    S = np.diag([2.0, 0.5, 1.0, 1.0])
+    return tile([panel(np.eye(4), False), panel(S, True)],
+                ["a polygon and its normal n", "scaled by (2, 0.5, 1): N·n and M·n"])
