@@ -126,3 +126,15 @@ def test_weighted_oit_hides_transparent_surfaces_behind_opaque_ones():
     opaque = {"mesh": "quad", "color": [0.1, 0.9, 0.3], "transform": [{"translate": [0, 0, 0.5]}]}
     img = render([opaque, quad((1.0, 0.0, 0.0), 0.5, z=-0.5)], {"transparency": "weighted"})
     assert np.abs(img[N // 2, N // 2] - q8((0.1, 0.9, 0.3))).max() <= 1 / 255
+
+
+@pytest.mark.parametrize("blend", ["alpha", "additive"])
+def test_translucent_layers_over_an_opaque_background_keep_the_image_opaque(blend):
+    """The image's own opacity composes "over" (A = αs + (1 − αs)·Ad): however many translucent
+    layers are drawn over the opaque background, the PNG stays opaque (it used to fall towards
+    αs² per layer, so smoke came out see-through in an image viewer)."""
+    layers = [quad((1.0, 0.5, 0.0), 0.3, z=-0.1 * k, blend=blend, size=1.5) for k in range(5)]
+    sc = build_scene({"render": {"background": list(BG)}, "camera": ORTHO, "objects": layers})
+    with Renderer(N, N) as r:
+        alpha = r.render(sc)[..., 3]
+    assert alpha.min() == 255

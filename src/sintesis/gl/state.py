@@ -26,10 +26,11 @@ from .context import set_clip_distance
 from ..errors import ParameterError
 
 BLEND_MODES = {
-    # eq 7.1: C = α·Cs + (1−α)·Cd
-    "alpha": (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA),
-    # eq 7.2: C = α·Cs + Cd
-    "additive": (moderngl.SRC_ALPHA, moderngl.ONE),
+    # eq 7.1: C = α·Cs + (1−α)·Cd on the colour; the image's own opacity composes "over",
+    # A = αs + (1−αs)·Ad, so a translucent object in front of an opaque background stays opaque
+    "alpha": (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA),
+    # eq 7.2: C = α·Cs + Cd; the opacity adds up the same way as in "alpha"
+    "additive": (moderngl.SRC_ALPHA, moderngl.ONE, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA),
     "premultiplied": (moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA),
     # weighted blended OIT (passes/oit.py): sum the weighted colours; multiply the revealage
     "oit_accumulate": (moderngl.ONE, moderngl.ONE),
