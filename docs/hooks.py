@@ -2,8 +2,11 @@
 
 Generated pages (never written into ``docs/``):
 
-- ``gallery/<id>.png`` — the gallery's reference images (``tests/images/reference``); an
-  entry without one is rendered here when a GL context can be made.
+- ``gallery/<id>.png`` — every gallery entry drawn here at a readable size
+  (``Entry.render_readable``: at least twice the image tests' size, 512 pixels on the long side,
+  4× MSAA; the same scenes the tests compare small) when a GL context can be made; without one
+  (or with ``SINTESIS_DOCS_GALLERY=references``, a quicker build) the small reference images of
+  ``tests/images/reference``.
 - ``gallery.md``, ``book-map.md`` — from the gallery registry, ``docs/book_map.toml``,
   the sources' own citations ("Listing 7.2") and ``FEATURES.md``.
 - ``reference/scene-file.md`` (``docs/gen_schema.py``), ``reference/cli.md`` (the
@@ -35,6 +38,7 @@ import os
 import posixpath
 import re
 import sys
+import time
 from functools import lru_cache
 from pathlib import Path
 
@@ -77,39 +81,53 @@ def gallery_by_id() -> dict:
     return {e.id: e for e in gallery_entries()}
 
 
-_images: dict[str, Path] = {}  # entry id → PNG on disk (reference or rendered here)
+_images: dict[str, Path] = {}  # entry id → PNG on disk (rendered here, or the reference)
 
 
 def _collect_images() -> None:
+    """Each entry's image for the site: drawn readable here when GL can be had, else its reference."""
     _images.clear()
-    missing = []
-    for e in gallery_entries():
-        ref = REFERENCES / f"{e.id}.png"
-        if ref.is_file():
-            _images[e.id] = ref
-        else:
-            missing.append(e)
-    if not missing:
-        return
-    out = Path(os.environ.get("SINTESIS_CACHE") or ROOT / ".cache") / "docs-gallery"
-    out.mkdir(parents=True, exist_ok=True)
-    try:
-        from sintesis.gl.context import get_context
-        from sintesis.images import write_image
-        get_context()
-    except Exception as exc:  # no GL here: say which images are missing
-        for e in missing:
-            log.warning(f"gallery entry {e.id!r} has no reference image ({REFERENCES.relative_to(ROOT)}/"
-                        f"{e.id}.png) and no GL context to render it: {exc}")
-        return
-    for e in missing:
+    entries = gallery_entries()
+    refs = {e.id: REFERENCES / f"{e.id}.png" for e in entries}
+    no_gl = None
+    if os.environ.get("SINTESIS_DOCS_GALLERY") == "references":
+        no_gl = "SINTESIS_DOCS_GALLERY=references"
+    else:
         try:
-            path = out / f"{e.id}.png"
-            write_image(path, e.render())
-            _images[e.id] = path
-            log.info(f"gallery entry {e.id!r} has no reference image yet: rendered it for the docs")
-        except Exception as exc:
-            log.warning(f"gallery entry {e.id!r}: no reference image and rendering it failed: {exc}")
+            from sintesis.gl.context import get_context
+            get_context()
+        except Exception as exc:  # no GL here: the references, and a warning for any entry without one
+            no_gl = f"no GL context ({exc})"
+    if no_gl is None:
+        from PIL import Image
+        from sintesis.images import write_image
+        out = Path(os.environ.get("SINTESIS_CACHE") or ROOT / ".cache") / "docs-gallery"
+        out.mkdir(parents=True, exist_ok=True)
+        t0 = time.perf_counter()
+        for e in entries:
+            ref = refs[e.id]
+            try:
+                small = None  # the small size, read from the reference rather than drawn
+                if ref.is_file():
+                    with Image.open(ref) as im:
+                        small = (im.size[1], im.size[0])
+                path = out / f"{e.id}.png"
+                write_image(path, e.render_readable(small_shape=small))
+                _images[e.id] = path
+            except Exception as exc:
+                if ref.is_file():
+                    log.info(f"gallery entry {e.id!r}: drawing it readable failed ({exc}): the reference instead")
+                else:
+                    log.warning(f"gallery entry {e.id!r}: no reference image and rendering it failed: {exc}")
+        log.info(f"gallery: {len(_images)} entries drawn readable in {time.perf_counter() - t0:.1f} s")
+    for e in entries:
+        if e.id in _images:
+            continue
+        if refs[e.id].is_file():
+            _images[e.id] = refs[e.id]
+        elif no_gl is not None:
+            log.warning(f"gallery entry {e.id!r} has no reference image ({REFERENCES.relative_to(ROOT)}/"
+                        f"{e.id}.png) and cannot be rendered here: {no_gl}")
 
 
 @lru_cache(maxsize=None)
@@ -300,8 +318,10 @@ def _figure(e, rel, code=False) -> str:
 
 def gallery_page() -> str:
     lines = ["# Gallery", "",
-             "Every figure, listing and exercise the toolkit reproduces: the reference images of the",
-             "image tests (`tests/images/reference/`), as `sintesis gallery -o out/` renders them.", ""]
+             "Every figure, listing and exercise the toolkit reproduces, as `sintesis gallery -o out/` renders",
+             "them: drawn at a readable size (at least twice the image tests' size and 512 pixels on the long",
+             "side, with 4× MSAA). The image tests compare the same scenes drawn small with their reference",
+             "images (`tests/images/reference/`; `sintesis gallery --small` writes those).", ""]
     rel = _rel_from("gallery.md")
     for ch in sorted({e.chapter for e in gallery_entries()}):
         page = tutorial_page(ch)

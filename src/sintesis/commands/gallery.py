@@ -1,4 +1,9 @@
-"""``sintesis gallery``: every gallery entry to PNG, with an index.html."""
+"""``sintesis gallery``: every gallery entry to PNG, with an index.html.
+
+Readable by default: each entry drawn again at the whole scale that makes it at least twice its small
+size, 512 pixels on its long side and 256 on its short one, with 4× MSAA (``sintesis.gallery.readable``);
+``--small`` writes the small images the image tests compare.
+"""
 
 from __future__ import annotations
 
@@ -14,12 +19,17 @@ def add_parser(sub) -> None:
     p.add_argument("-o", "--output", type=Path, default=Path("gallery"), help="output folder (default gallery/)")
     p.add_argument("--only", default="*", help="glob of entry ids to render (default all)")
     p.add_argument("--list", action="store_true", help="list the entries and exit")
+    p.add_argument("--small", action="store_true",
+                   help="the small images the image tests compare (default: readable, at least 512 pixels on the "
+                        "long side, with MSAA)")
+    p.add_argument("--samples", type=int, default=4,
+                   help="MSAA samples of the readable images (default 4; fewer where the driver gives fewer)")
     p.set_defaults(func=run)
 
 
 def run(args) -> int:
     from .._atomic import atomic_path
-    from ..errors import SintesisError
+    from ..errors import ParameterError, SintesisError
     from ..gallery import entries
     from ..images import write_image
     chosen = [e for e in entries() if fnmatch.fnmatch(e.id, args.only)]
@@ -29,6 +39,8 @@ def run(args) -> int:
         return 0
     if not chosen:
         raise SintesisError(f"no gallery entry matches {args.only!r}")
+    if args.samples < 0:
+        raise ParameterError(f"--samples must be ≥ 0, got {args.samples}")
     out = args.output
     out.mkdir(parents=True, exist_ok=True)
     rows, failed = [], 0
@@ -36,7 +48,7 @@ def run(args) -> int:
     for e in chosen:
         t = time.perf_counter()
         try:
-            img = e.render()
+            img = e.render() if args.small else e.render_readable(args.samples)
         except SintesisError as exc:
             failed += 1
             print(f"{e.id}: FAILED: {exc}", file=sys.stderr)
@@ -45,12 +57,12 @@ def run(args) -> int:
         rows.append(e)
         print(f"{e.id:<28} {img.shape[1]}x{img.shape[0]}  {time.perf_counter() - t:5.2f} s")
     with atomic_path(out / "index.html") as tmp:
-        tmp.write_text(_index(rows), encoding="utf-8")
+        tmp.write_text(_index(rows, args.small), encoding="utf-8")
     print(f"{len(rows)} entries in {time.perf_counter() - t0:.1f} s → {out}/index.html")
     return 1 if failed else 0
 
 
-def _index(entries) -> str:
+def _index(entries, small: bool = False) -> str:
     cells = []
     chapter = None
     for e in entries:
@@ -60,7 +72,10 @@ def _index(entries) -> str:
         cells.append(f'<figure><img src="{html.escape(e.id)}.png" alt="{html.escape(e.title)}">'
                      f"<figcaption><b>{html.escape(e.id)}</b> — {html.escape(e.title)}"
                      f"<br><small>{html.escape(', '.join(e.spec))}</small></figcaption></figure>")
+    # Small images are shown enlarged pixel by pixel; readable ones at their size, or narrower to fit.
+    figure = "max-width:540px" if small else "max-width:min(100%,1200px)"
+    img = "image-rendering:pixelated" if small else "max-width:100%;height:auto"
     return ("<!doctype html><meta charset='utf-8'><title>sintesis gallery</title>"
             "<style>body{font-family:sans-serif;margin:2em}figure{display:inline-block;margin:1em;"
-            "vertical-align:top;max-width:540px}img{image-rendering:pixelated;border:1px solid #ccc}</style>"
+            f"vertical-align:top;{figure}}}img{{{img};border:1px solid #ccc}}</style>"
             "<h1>sintesis gallery</h1>" + "\n".join(cells))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, render_file
+from . import entry, px, render, render_file
 
 
 @entry("listing-1.2", "Minimal shaders: pass-through vertex, constant red (Listing 1.2)", spec=("C1.3", "C1.5"),
@@ -16,17 +16,15 @@ def listing_1_2() -> np.ndarray:
 @entry("listing-1.1", "First program: a cleared, reshaped viewport (Listing 1.1)", spec=("C1.1", "C1.2"),
        chapter=1, source="Listing 1.1")
 def listing_1_1() -> np.ndarray:
-    from ..render import render_scene
     from ..scene import Scene
     # The first program only clears the window to a colour, glClearColor(1, 1, 0, 1): an empty yellow scene.
-    return render_scene(Scene(background=(1.0, 1.0, 0.0)), 128, 96)
+    return render(Scene(background=(1.0, 1.0, 0.0)), 128, 96)
 
 
 @entry("listing-1.2-program", "Listing 1.2 as a program file (book:listing-1.2) beside the built-in unlit program",
        spec=("C13.5", "C1.3"), chapter=1, source="Listing 1.2")
 def listing_1_2_program() -> np.ndarray:
     import tomllib
-    from ..render import render_scene
     from ..scene import build_scene
     from . import scene_path
     from .compose import tile
@@ -36,7 +34,7 @@ def listing_1_2_program() -> np.ndarray:
     # The listing does not transform the vertex: the triangle's coordinates are already clip coordinates,
     # and the scene's camera (an ortho view of −1..1 from +Z) maps x and y to themselves.
     table["objects"][0]["program"] = "book:listing-1.2"
-    book = render_scene(build_scene(table, path), 128, 128)
+    book = render(build_scene(table, path), 128, 128)
     return tile([book, render_file("listing_1_2.toml", (128, 128))], ["book:listing-1.2", "built-in unlit"])
 
 
@@ -73,7 +71,10 @@ def _pipeline_scene(mode: str, colours: bool, labels: bool):
     if labels:
         doc["debug"] = {"labels": [{"text": f"v{i}", "at": p, "offset": off, "size": 1}
                                    for i, (p, off) in enumerate(zip(v, ([-14, -10], [2, -10], [4, 0])))]}
-    return build_scene(doc)
+    scene = build_scene(doc)
+    node = scene.nodes[0]  # the renderer's 4-pixel points, at the gallery's scale
+    node.material = node.material.with_(features={**node.material.features, "point_size": px(4.0)})
+    return scene
 
 
 def _fragments(image: np.ndarray, k: int) -> np.ndarray:
@@ -91,13 +92,13 @@ def figure_1_3() -> np.ndarray:
     outputs (labelled by the teaching overlays), the primitive they are assembled into, the fragments
     rasterization makes (a 14×14 frame, magnified), the colours the fragment shader gives them, and the
     framebuffer at full resolution."""
-    from ..render import render_scene
     from .compose import tile
     n, k = 14, 8
-    panels = [render_scene(_pipeline_scene("points", True, True), n * k, n * k),
-              render_scene(_pipeline_scene("line_loop", True, True), n * k, n * k),
-              _fragments(render_scene(_pipeline_scene("triangles", False, False), n, n), k),
-              _fragments(render_scene(_pipeline_scene("triangles", True, False), n, n), k),
-              render_scene(_pipeline_scene("triangles", True, False), n * k, n * k)]
+    # The fragments are the subject: always a 14×14 frame without multisampling, magnified more when larger.
+    panels = [render(_pipeline_scene("points", True, True), n * k, n * k),
+              render(_pipeline_scene("line_loop", True, True), n * k, n * k),
+              _fragments(render(_pipeline_scene("triangles", False, False), n, n, fixed=True), px(k)),
+              _fragments(render(_pipeline_scene("triangles", True, False), n, n, fixed=True), px(k)),
+              render(_pipeline_scene("triangles", True, False), n * k, n * k)]
     return tile(panels, ["vertex shader →", "primitive →", "raster: fragments →", "fragment shader →",
                          "framebuffer"])

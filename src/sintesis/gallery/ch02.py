@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, render_file
+from . import entry, px, render, render_file
 from .compose import tile
 
 
@@ -17,8 +17,7 @@ def _lit_scene(mesh, color=(0.3, 0.6, 0.9), wireframe=None, eye=(2.2, 1.6, 2.8),
 
 
 def _render(scene, w=128, h=128):
-    from ..render import render_scene
-    return render_scene(scene, w, h)
+    return render(scene, w, h)
 
 
 def _numbers(image: np.ndarray, camera, points, names, size: int = 11, hidden=()) -> np.ndarray:
@@ -33,12 +32,12 @@ def _numbers(image: np.ndarray, camera, points, names, size: int = 11, hidden=()
     xy = (clip[:, :2] / clip[:, 3:4] * [0.5, -0.5] + 0.5) * [w, h]
     centre = xy.mean(axis=0)
     canvas = Image.fromarray(np.ascontiguousarray(img))
-    draw, font = ImageDraw.Draw(canvas), _font(size)
+    draw, font = ImageDraw.Draw(canvas), _font(px(size))
     for k, ((x, y), name) in enumerate(zip(xy, names)):
         d = np.array([x, y]) - centre
-        x, y = np.array([x, y]) + 9 * d / max(float(np.linalg.norm(d)), 1e-6)  # outwards from the middle
+        x, y = np.array([x, y]) + px(9) * d / max(float(np.linalg.norm(d)), 1e-6)  # outwards from the middle
         ink = (150, 150, 150) if k in hidden else (0, 0, 0)
-        draw.text((x, y), str(name), fill=ink, font=font, anchor="mm", stroke_width=2, stroke_fill=(255, 255, 255))
+        draw.text((x, y), str(name), fill=ink, font=font, anchor="mm", stroke_width=px(2), stroke_fill=(255, 255, 255))
     return np.asarray(canvas)
 
 
@@ -111,7 +110,6 @@ def wireframe_overlay() -> np.ndarray:
        source="Section 2.2")
 def primitive_modes() -> np.ndarray:
     from ..geometry import Mesh
-    from ..render import render_scene
     from ..scene import Camera, Material, Node, Scene
     ang = np.radians([90, 150, 210, 270, 330, 30])
     hexagon = np.stack([np.cos(ang), np.sin(ang), np.zeros(6)], 1) * 0.85
@@ -122,8 +120,8 @@ def primitive_modes() -> np.ndarray:
         pts = strip if mode == "triangle_strip" else hexagon
         colors = np.linspace([0.9, 0.2, 0.1], [0.1, 0.3, 0.9], len(pts))
         mesh = Mesh({"position": pts, "color": colors}, mode=mode)
-        sc = Scene(nodes=[Node(mode, mesh, Material(double_sided=True, features={"point_size": 8.0}))], camera=cam)
-        imgs.append(render_scene(sc, 72, 72))
+        sc = Scene(nodes=[Node(mode, mesh, Material(double_sided=True, features={"point_size": px(8.0)}))], camera=cam)
+        imgs.append(render(sc, 72, 72))
         labels.append(mode)
     return tile(imgs, labels, cols=4)
 
@@ -221,7 +219,6 @@ def strips() -> np.ndarray:
        "beside the built-in unlit program", spec=("C13.5", "C2.8"), chapter=2, source="Listing 2.3")
 def listing_2_3_program() -> np.ndarray:
     import tomllib
-    from ..render import render_scene
     from ..scene import build_scene
     from . import scene_path
     path = scene_path("exercise_2_3.toml")
@@ -230,9 +227,9 @@ def listing_2_3_program() -> np.ndarray:
     # Like Listing 1.2 the listing uses the position as given (clip coordinates); an ortho view of −1..1
     # from +Z maps x and y to themselves, so the built-in program, drawn through it, shows the same.
     table["camera"].update(left=-1.0, right=1.0, bottom=-1.0, top=1.0)
-    builtin = render_scene(build_scene(table, path), 128, 128)
+    builtin = render(build_scene(table, path), 128, 128)
     table["objects"][0]["program"] = "book:listing-2.3"
-    book = render_scene(build_scene(table, path), 128, 128)
+    book = render(build_scene(table, path), 128, 128)
     return tile([book, builtin], ["book:listing-2.3", "built-in unlit"])
 
 
@@ -249,7 +246,6 @@ def _quad_edges(rings: int, segments: int) -> np.ndarray:
 def figure_2_1() -> np.ndarray:
     from ..geometry import make_primitive
     from ..geometry.mesh import Mesh
-    from ..render import render_scene
     from ..scene import Camera, Light, Material, Node, Scene
     sides, segments = 8, 16
     ball = make_primitive("torus", radius=1.0, tube=0.42, segments=segments, sides=sides)
@@ -263,6 +259,6 @@ def figure_2_1() -> np.ndarray:
                   camera=cam, lights=[light], background=(1, 1, 1))
     tris = Scene(nodes=[Node("ball", ball, shade.with_(wireframe=(0.05, 0.05, 0.1)))], camera=cam, lights=[light],
                  background=(1, 1, 1))
-    q = render_scene(quads, 192, 192, samples=4)
-    t = render_scene(tris, 192, 192, samples=4)
+    q = render(quads, 192, 192, samples=4)
+    t = render(tris, 192, 192, samples=4)
     return tile([q, t], [f"{sides * segments} quadrilaterals", f"{ball.triangle_count} triangles"])

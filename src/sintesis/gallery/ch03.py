@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, render_file
+from . import entry, render, render_file
 
 
 @entry("exercise-3.1", "Negative scale keeps the right faces in front (Exercise 3.1)", spec=("C3.5",), chapter=3,
@@ -73,9 +73,8 @@ def listing_3_1_scene(program: str | None = None):
 @entry("listing-3.1-program", "Listing 3.1 as a program file (book:listing-3.1): positions by M, normals by N, "
        "beside the built-in unlit program", spec=("C13.5", "C3.3"), chapter=3, source="Listing 3.1")
 def listing_3_1_program() -> np.ndarray:
-    from ..render import render_scene
     from .compose import tile
-    imgs = [render_scene(listing_3_1_scene("book:listing-3.1"), 160, 160), render_scene(listing_3_1_scene(), 160, 160)]
+    imgs = [render(listing_3_1_scene("book:listing-3.1"), 160, 160), render(listing_3_1_scene(), 160, 160)]
     return tile(imgs, ["book:listing-3.1", "built-in unlit"])
 
 
@@ -90,10 +89,9 @@ def figure_3_2() -> np.ndarray:
 def figure_3_3() -> np.ndarray:
     """examples/scenes/debug_crane_frames.toml: the crane of Exercise 3.5 with ``[debug]`` frames and labels,
     at its own size (the labels need the pixels)."""
-    from ..render import render_scene
     from ..scene import load_scene
     from . import scene_path
-    return render_scene(load_scene(scene_path("debug_crane_frames.toml")))
+    return render(load_scene(scene_path("debug_crane_frames.toml")))
 
 
 @entry("figure-3.1", "A polygon and its normal n; after a non-uniform scale, M·n is no longer perpendicular and "
@@ -101,7 +99,6 @@ def figure_3_3() -> np.ndarray:
        source="Figure 3.1")
 def figure_3_1() -> np.ndarray:
     from .. import transforms as T
-    from ..render import render_scene
     from ..scene import build_scene
     from .compose import tile
     # A triangle in a plane that contains the view axis, tilted 30° in XY: seen almost edge-on, like
@@ -134,7 +131,7 @@ def figure_3_1() -> np.ndarray:
                  "objects": objects,
                  "debug": {"normals": {"objects": ["polygon"], "kind": "face", "length": length},
                            "labels": labels, "width": 3.0}}
-        return render_scene(build_scene(scene), 224, 224)
+        return render(build_scene(scene), 224, 224)
 
     S = np.diag([2.0, 0.5, 1.0, 1.0])
     return tile([panel(np.eye(4), False), panel(S, True)],

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, render_file
+from . import entry, render, render_file
 from .compose import tile
 
 
@@ -17,13 +17,12 @@ def exercise_4_2() -> np.ndarray:
 @entry("exercise-4.3", "Perspective ⇄ parallel with the same camera matrix (Exercise 4.3)", spec=("C4.1", "C4.5"),
        chapter=4, source="Exercise 4.3")
 def exercise_4_3() -> np.ndarray:
-    from ..render import render_scene
     from ..scene import load_scene
     from . import scene_path
     sc = load_scene(scene_path("crane.toml"), ("crane.ground=0",))
     cam = sc.camera.fit(*sc.bounds(), aspect=4 / 3)
-    persp = render_scene(sc.__class__(**{**sc.__dict__, "camera": cam}), 128, 96)
-    par = render_scene(sc.__class__(**{**sc.__dict__, "camera": cam.as_projection("ortho")}), 128, 96)
+    persp = render(sc.__class__(**{**sc.__dict__, "camera": cam}), 128, 96)
+    par = render(sc.__class__(**{**sc.__dict__, "camera": cam.as_projection("ortho")}), 128, 96)
     return tile([persp, par], ["perspective", "parallel, same lookAt"])
 
 
@@ -58,7 +57,6 @@ def reshape() -> np.ndarray:
 def figure_4_2() -> np.ndarray:
     from .compose import tile
     from ..geometry import make_primitive
-    from ..render import render_scene
     from ..scene import Camera, Light, Material, Node, Scene
     from ..geometry.mesh import Mesh
     cube = make_primitive("cube")
@@ -73,18 +71,17 @@ def figure_4_2() -> np.ndarray:
     images = []
     for projection in ("perspective", "ortho"):
         cam = Camera(eye=eye, target=(0, 0, 0), fovy=50, projection=projection, ortho_height=0.95)
-        images.append(render_scene(Scene(nodes=[Node("cube", cube, mat), Node("edges", edges, dark)], camera=cam,
-                                         lights=[light],
-                                         background=(1, 1, 1)), 192, 192, samples=4))
+        images.append(render(Scene(nodes=[Node("cube", cube, mat), Node("edges", edges, dark)], camera=cam,
+                                   lights=[light],
+                                   background=(1, 1, 1)), 192, 192, samples=4))
     return tile(images, ["(a) perspective view", "(b) parallel view"])
 
 
 def _full_size(name: str) -> np.ndarray:
     """An example scene at its own size (labelled diagrams need more than 256 pixels)."""
-    from ..render import render_scene
     from ..scene import load_scene
     from . import scene_path
-    return render_scene(load_scene(scene_path(name)))
+    return render(load_scene(scene_path(name)))
 
 
 @entry("figure-4.1", "The camera's parameters (figure 4.1): eye p, target i, up, fovy and the view volume, "

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, scene_path
+from . import entry, render, scene_path
 from .compose import tile
 
 
@@ -18,8 +18,7 @@ def _sphere_scene(material, light=None, segments=64, rings=32, mesh=None):
 
 
 def _render(scene, w=96, h=96):
-    from ..render import render_scene
-    return render_scene(scene, w, h)
+    return render(scene, w, h)
 
 
 BASE = dict(ka=(0.25, 0.1, 0.05), kd=(0.8, 0.35, 0.15), ks=(0.9, 0.9, 0.9), shininess=40.0)
@@ -84,7 +83,6 @@ def table_5_1() -> np.ndarray:
        source="Exercise 5.1")
 def exercise_5_1() -> np.ndarray:
     from ..geometry import make_primitive
-    from ..render import render_scene
     from ..scene import Light, load_scene
     # A point light near big faces, shiny materials and a coarse sphere for the load: the highlight of
     # a face with few vertices falls between them, where Gouraud only interpolates the corners' colours
@@ -101,7 +99,7 @@ def exercise_5_1() -> np.ndarray:
                 node.mesh = ball
             if node.material.lit:
                 node.material = node.material.with_(shading=shading, ks=(0.9, 0.9, 0.9), shininess=40.0)
-        imgs.append(render_scene(sc, 160, 120))
+        imgs.append(render(sc, 160, 120))
     return tile(imgs, ["Gouraud", "Phong"])
 
 
@@ -145,6 +143,5 @@ def listing_5_3_program() -> np.ndarray:
        spec=("C13.7", "C5.1"), chapter=5, source="Figure 5.2")
 def figure_5_2() -> np.ndarray:
     """examples/scenes/debug_phong_vectors.toml: the ``[debug]`` vectors at the vertex nearest P."""
-    from ..render import render_scene
     from ..scene import load_scene
-    return render_scene(load_scene(scene_path("debug_phong_vectors.toml")))
+    return render(load_scene(scene_path("debug_phong_vectors.toml")))

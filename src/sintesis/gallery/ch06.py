@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, scene_path
+from . import entry, render, scene_path
 from .compose import tile
 
 
@@ -24,8 +24,7 @@ def _quad_scene(textures, shading="unlit", eye=(0, 0, 2.2), target=(0, 0, 0), me
 
 
 def _render(scene, w=96, h=96):
-    from ..render import render_scene
-    return render_scene(scene, w, h)
+    return render(scene, w, h)
 
 
 SUN = {"type": "directional", "direction": [-0.6, -0.8, -1.0], "La": [0.35, 0.35, 0.35], "Ld": [0.9, 0.9, 0.9]}
@@ -54,8 +53,7 @@ def figure_6_2() -> np.ndarray:
 @entry("figure-6.3", "Texture coordinates per vertex: from the mesh, planar, spherical (figure 6.3)",
        spec=("C6.3",), chapter=6, source="Figure 6.3")
 def figure_6_3() -> np.ndarray:
-    from ..render import render_scene
-    imgs = [render_scene(figure_6_3_scene(mode), 96, 96) for mode in ("mesh", "planar", "spherical")]
+    imgs = [render(figure_6_3_scene(mode), 96, 96) for mode in ("mesh", "planar", "spherical")]
     return tile(imgs, ["mesh (u, v)", "planar", "spherical"])
 
 
@@ -76,7 +74,6 @@ def figure_6_3_scene(mode: str):
        source="Section 6.2")
 def filters() -> np.ndarray:
     from ..scene import build_scene
-    from ..render import render_scene
     from ..images import write_image
     from ..textures import checkerboard
     import tempfile
@@ -90,7 +87,7 @@ def filters() -> np.ndarray:
                               "objects": [{"mesh": {"primitive": "plane", "size": 12.0}, "double_sided": True,
                                            "texture": {"file": "checker.png", "filter": f, "scale": [12, 12]}}]},
                              Path(d) / "s.toml")
-            imgs.append(render_scene(sc, 112, 84))
+            imgs.append(render(sc, 112, 84))
     return tile(imgs, ["nearest", "linear", "mipmap"])
 
 

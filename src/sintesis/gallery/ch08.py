@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import entry, render_file, scene_path
+from . import entry, magnify, render, render_file, scene_path
 from .compose import tile
 
 FACE_FILES = ("posx", "negx", "posy", "negy", "posz", "negz")  # GL order +X, −X, +Y, −Y, +Z, −Z
@@ -63,7 +63,7 @@ def write_cubemap(cube, folder: Path) -> None:
 def figure_8_1() -> np.ndarray:
     from ..textures import load_cubemap, unfold_cubemap
     cube = load_cubemap(scene_path("cubemap"))
-    cross = unfold_cubemap(cube, background=255)[..., :3]                      # 192 × 256
+    cross = magnify(unfold_cubemap(cube, background=255)[..., :3])             # 192 × 256 (the 64-px faces)
     scene = render_file("ch8_environment.toml", size=(192, 192))
     return tile([cross, scene], ["the six faces", "environment map + skybox"])
 
@@ -127,9 +127,8 @@ def _with_program(table: dict, program: dict, features: tuple[str, ...]) -> dict
 
 
 def _render_table(table: dict, w: int = 112, h: int = 112) -> np.ndarray:
-    from ..render import render_scene
     from ..scene import build_scene
-    return render_scene(build_scene(table, scene_path("textures.toml")), w, h)
+    return render(build_scene(table, scene_path("textures.toml")), w, h)
 
 
 @entry("listing-8.3-program", "Listing 8.3 as a program file (book:listing-8.3) beside the built-in lattice",
@@ -160,9 +159,8 @@ def listing_8_1_program() -> np.ndarray:
     # mapa, the listing's samplerCube, takes the same folder of six faces as the built-in.
     book = _with_program(table, {"vertex": "book:listing-8.1", "fragment": "book:listing-8.1",
                                  "uniforms": {"mapa": "cubemap"}}, ("environment",))
-    from ..render import render_scene
     from ..scene import build_scene
-    images = [render_scene(build_scene(t, path), 112, 112) for t in (book, table)]
+    images = [render(build_scene(t, path), 112, 112) for t in (book, table)]
     return tile(images, ["book:listing-8.1", "built-in environment"])
 
 
@@ -172,7 +170,6 @@ def listing_8_1_program() -> np.ndarray:
 def listing_8_4_program() -> np.ndarray:
     import tomllib
     from ..passes.solid_texture import NOISE_OCTAVES, NOISE_SCALE
-    from ..render import render_scene
     from ..scene import build_scene
     from ..textures import Texture3D, noise_texture3d
     path = scene_path("ch8_solid.toml")
@@ -189,5 +186,5 @@ def listing_8_4_program() -> np.ndarray:
     volume = Texture3D(np.stack([grey, grey, grey], axis=-1))
     book = _with_program(table, {"vertex": "book:listing-8.4", "fragment": "book:listing-8.4",
                                  "uniforms": {"madera": volume, "S1": s1, "S2": s2}}, ("solid_texture",))
-    images = [render_scene(build_scene(t, path), 112, 112) for t in (book, table)]
+    images = [render(build_scene(t, path), 112, 112) for t in (book, table)]
     return tile(images, ["book:listing-8.4", "built-in solid texture"])

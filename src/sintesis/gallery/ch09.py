@@ -2,6 +2,11 @@
 
 The photographs are scikit-image's sample images (astronaut, chelsea,
 coffee), shipped with the library, cropped square and reduced with Pillow.
+Drawn larger (:func:`sintesis.gallery.readable`), an effect that does not
+depend on the pixel size (swirl, brightness, blend, flips, warps) runs on the
+photograph resized to the larger size; the convolutions, whose kernels are
+counted in pixels, and the antialiasing of figure 9.4 run at the small size and
+their panels are magnified pixel by pixel, so they show what the filter did.
 """
 
 from __future__ import annotations
@@ -10,7 +15,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import entry
+from . import entry, magnify, px
 from .compose import tile
 
 
@@ -32,7 +37,7 @@ def _magnify(img: np.ndarray, k: int) -> np.ndarray:
 @entry("figure-9.1", "Swirl (Figure 9.1)", spec=("C9.1",), chapter=9, source="Figure 9.1")
 def figure_9_1() -> np.ndarray:
     from .. import imaging
-    a = photo("astronaut", 124)
+    a = photo("astronaut", px(124))
     return tile([a, imaging.swirl(a, 3.0, 0.5)], ["original", "swirl 3.0, r 0.5"])
 
 
@@ -40,7 +45,7 @@ def figure_9_1() -> np.ndarray:
        source="Figure 9.2")
 def figure_9_2() -> np.ndarray:
     from .. import imaging
-    a = photo("chelsea")
+    a = photo("chelsea", px(108))
     panels = [a, imaging.brightness(a, 1.6), imaging.negative(a), imaging.grayscale(a)]
     return tile(panels, ["(a) original", "(b) brightness 1.6", "(c) negative", "(d) greyscale"], cols=2)
 
@@ -50,15 +55,15 @@ def figure_9_2() -> np.ndarray:
 def figure_9_3() -> np.ndarray:
     from .. import imaging
     # As the book: the original of Figure 9.2 mixed with the swirl of Figure 9.1.
-    a = photo("chelsea", 124)
-    b = imaging.swirl(photo("astronaut", 124), 3.0, 0.5)
+    a = photo("chelsea", px(124))
+    b = imaging.swirl(photo("astronaut", px(124)), 3.0, 0.5)
     return tile([imaging.blend(a, b, 0.33), imaging.blend(a, b, 0.66)], ["(a) alpha = 0.33", "(b) alpha = 0.66"])
 
 
 @entry("exercise-9.1", "Difference of two images (Exercise 9.1)", spec=("C9.1",), chapter=9, source="Exercise 9.1")
 def exercise_9_1() -> np.ndarray:
     from .. import imaging
-    a = photo("coffee", 82)
+    a = photo("coffee", px(82))
     b = imaging.swirl(a, 1.5, 0.45)
     return tile([a, b, imaging.brightness(imaging.difference(a, b), 2.0)], ["a", "b: swirled", "|a - b| x 2"])
 
@@ -71,7 +76,7 @@ def table_9_1() -> np.ndarray:
     # Edges of the greyscale image, brightened to be seen: one chain, one upload, one download.
     edges = imaging.chain(a, ["grayscale", ("convolve", "edges"), ("brightness", 3.0)])
     panels = [a, imaging.convolve(a, "blur"), imaging.convolve(a, "sharpen"), edges]
-    return tile(panels, ["original", "(a) blur", "(b) sharpen", "(c) edges x 3"], cols=2)
+    return tile([magnify(p) for p in panels], ["original", "(a) blur", "(b) sharpen", "(c) edges x 3"], cols=2)
 
 
 @entry("exercise-9.2", "Filters of any size: 7x7 box, 15x15 Gaussian (two passes), 3x5 motion (Exercise 9.2)",
@@ -86,7 +91,7 @@ def exercise_9_2() -> np.ndarray:
     panels = [a, imaging.convolve(a, np.ones((7, 7)), normalize=True),
               imaging.convolve(a, np.outer(g, g), normalize=True, wrap="mirror"),
               imaging.convolve(a, motion, normalize=True)]
-    return tile(panels, ["original", "7x7 box", "15x15 Gaussian", "3x5 motion"], cols=2)
+    return tile([magnify(p) for p in panels], ["original", "7x7 box", "15x15 Gaussian", "3x5 motion"], cols=2)
 
 
 @entry("figure-9.4", "Aliased and multisampled lines, and FXAA (Figure 9.4, section 9.3)", spec=("C9.3",), chapter=9,
@@ -106,20 +111,20 @@ def figure_9_4() -> np.ndarray:
         labels.append("0 samples" if asked == 0 else f"{asked} asked: got {got}")
     panels.insert(1, imaging.fxaa(aliased))
     labels.insert(1, "0 + FXAA")
-    return tile([_magnify(p[..., :3], 2) for p in panels], labels, cols=2)
+    return tile([_magnify(p[..., :3], px(2)) for p in panels], labels, cols=2)
 
 
 @entry("exercise-9.4", "Flips and scaling that keeps the aspect ratio (Exercise 9.4, section 9.4)", spec=("C9.4",),
        chapter=9, source="Exercise 9.4")
 def exercise_9_4() -> np.ndarray:
     from .. import imaging
-    a = photo("chelsea", 82)
-    wide = np.ascontiguousarray(a[20:62])  # 82 x 42: scaling keeps this aspect
+    a = photo("chelsea", px(82))
+    wide = np.ascontiguousarray(a[px(20):px(62)])  # 82 x 42: scaling keeps this aspect
     panels = [a, imaging.flip(a, "horizontal"), imaging.flip(a, "vertical")]
     half = imaging.scale(wide, 0.5)
     canvas = np.full_like(a, 255)
-    canvas[:42, :] = wide
-    canvas[50:50 + half.shape[0], :half.shape[1]] = half
+    canvas[:px(42), :] = wide
+    canvas[px(50):px(50) + half.shape[0], :half.shape[1]] = half
     return tile(panels + [canvas], ["original", "horizontal", "vertical", "scale 0.5"], cols=2)
 
 
@@ -129,7 +134,7 @@ def _mesh_picture(offsets: np.ndarray, grid: tuple[int, int], size: int) -> np.n
     v = grid_vertices(grid, (size, size)) + offsets
     segs = [(*v[r, c], *v[r, c + 1]) for r in range(v.shape[0]) for c in range(v.shape[1] - 1)]
     segs += [(*v[r, c], *v[r + 1, c]) for r in range(v.shape[0] - 1) for c in range(v.shape[1])]
-    img, _ = imaging.draw_lines(segs, (size, size), samples=4, color=(0.1, 0.2, 0.6, 1.0))
+    img, _ = imaging.draw_lines(segs, (size, size), samples=4, width=px(1.0), color=(0.1, 0.2, 0.6, 1.0))
     return img
 
 
@@ -137,7 +142,7 @@ def _mesh_picture(offsets: np.ndarray, grid: tuple[int, int], size: int) -> np.n
 def figure_9_5() -> np.ndarray:
     from .. import imaging
     from ..passes.image.geometric import ripple
-    size, grid = 82, (12, 12)
+    size, grid = px(82), (12, 12)
     a = photo("astronaut", size)
     d = ripple(grid, (size, size), amplitude=0.08, waves=1.5, phase=0.0)
     return tile([a, _mesh_picture(d, grid, size), imaging.warp(a, d, grid)],
@@ -148,10 +153,10 @@ def figure_9_5() -> np.ndarray:
        spec=("C9.4",), chapter=9, source="Section 9.4")
 def morph_sheet() -> np.ndarray:
     from .. import imaging
-    size = 96
+    size = px(96)
     a, b = photo("astronaut", size), photo("chelsea", size)
     # The eyes and mouth of one face to those of the other, in pixels of the 96-px crops.
-    pairs = np.array([[38, 21, 34, 38], [47, 21, 64, 36], [42, 29, 50, 66]], dtype=np.float64)
+    pairs = np.array([[38, 21, 34, 38], [47, 21, 64, 36], [42, 29, 50, 66]], dtype=np.float64) * px(1)
     frames = list(imaging.morph_frames(a, b, 5, (12, 12), pairs=pairs))
     return tile(frames, [f"t = {k / 4:.2f}" for k in range(5)])
 
@@ -164,7 +169,7 @@ def morph_sheet() -> np.ndarray:
        spec=("C13.5", "C13.3", "C9.1"), chapter=9, source="Listing 9.1")
 def listing_9_1_program() -> np.ndarray:
     from .. import imaging
-    a = photo("chelsea")
+    a = photo("chelsea", px(108))
     return tile([a, imaging.shader(a, "book:listing-9.1", alfa=1.6), imaging.brightness(a, 1.6)],
                 ["original", "book:listing-9.1", "built-in brightness"])
 
@@ -173,8 +178,8 @@ def listing_9_1_program() -> np.ndarray:
        spec=("C13.5", "C13.3", "C9.1"), chapter=9, source="Listing 9.2")
 def listing_9_2_program() -> np.ndarray:
     from .. import imaging
-    a = photo("chelsea")
-    b = imaging.swirl(photo("astronaut"), 3.0, 0.5)  # the two images of Figure 9.3
+    a = photo("chelsea", px(108))
+    b = imaging.swirl(photo("astronaut", px(108)), 3.0, 0.5)  # the two images of Figure 9.3
     return tile([imaging.shader(a, "book:listing-9.2", b, alfa=0.33), imaging.blend(a, b, 0.33)],
                 ["book:listing-9.2", "built-in blend"])
 
@@ -190,5 +195,6 @@ def listing_9_3_program() -> np.ndarray:
             imaging.chain(a, ["grayscale", "shader:book:listing-9.3:filtro=edges", ("brightness", 3.0)])]
     builtin = [imaging.convolve(a, "blur"), imaging.convolve(a, "sharpen"),
                imaging.chain(a, ["grayscale", ("convolve", "edges"), ("brightness", 3.0)])]
-    return tile(mine + builtin, ["9.3 blur", "9.3 sharpen", "9.3 edges x 3", "built-in blur", "built-in sharpen",
-                                 "built-in edges x 3"], cols=3)
+    panels = [magnify(p) for p in mine + builtin]  # the kernels are in pixels: shown at their own size, magnified
+    return tile(panels, ["9.3 blur", "9.3 sharpen", "9.3 edges x 3", "built-in blur", "built-in sharpen",
+                         "built-in edges x 3"], cols=3)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry
+from . import entry, px, render
 from .compose import label, tile
 
 CURVE = (0.1, 0.25, 0.75)
@@ -53,14 +53,14 @@ def _nodes(*parts, half=None):
             mesh = _ribbon(mesh, half * (1.6 if mesh.mode == "points" else 1.0))
         mat = Material(color=color, shading=shading, double_sided=True,
                        ks=(0.35, 0.35, 0.35) if shading != "unlit" else (0, 0, 0), shininess=40.0,
-                       features={"point_size": 6.0})
+                       features={"point_size": px(6.0)})
         out.append(Node(f"part{k}", mesh, mat))
     return out
 
 
 def _flat(parts, bounds, size=(120, 120)):
-    """Render 2D curves (z = 0) in an orthographic view of ``bounds`` = (xmin, xmax, ymin, ymax) with margins."""
-    from ..render import render_scene
+    """Render 2D curves (z = 0) in an orthographic view of ``bounds`` = (xmin, xmax, ymin, ymax) with margins
+    (``size`` that of the small picture: the lines are as thick, for their size, at any gallery scale)."""
     from ..scene import Camera, Scene
     x0, x1, y0, y1 = bounds
     w, h = size
@@ -74,16 +74,15 @@ def _flat(parts, bounds, size=(120, 120)):
     from .. import transforms as T
     for k, node in enumerate(nodes):
         node.transform = T.translate((0.0, 0.0, 0.01 * k))
-    return render_scene(Scene(nodes=nodes, camera=cam, background=(1, 1, 1)), w, h, samples=4)
+    return render(Scene(nodes=nodes, camera=cam, background=(1, 1, 1)), w, h, samples=4)
 
 
 def _lit(parts, eye, target=(0, 0, 0), size=(120, 120), fovy=40.0, fit=False):
-    from ..render import render_scene
     from ..scene import Camera, Light, Scene
     cam = Camera(eye=eye, target=target, fovy=fovy)
     lights = [Light(direction=(-0.4, -1.0, -0.6), La=(0.35, 0.35, 0.35))]
-    return render_scene(Scene(nodes=_nodes(*parts), camera=cam, lights=lights, background=(1, 1, 1), fit=fit),
-                        size[0], size[1], samples=4)
+    return render(Scene(nodes=_nodes(*parts), camera=cam, lights=lights, background=(1, 1, 1), fit=fit),
+                  size[0], size[1], samples=4)
 
 
 def _with_polygon(curve, points, closed=False):
@@ -231,7 +230,6 @@ def hermite_and_bspline_patches() -> np.ndarray:
        spec=("C2.6", "C11.6", "C2.7"), chapter=11, source="Figures 1.1, 2.2")
 def teapot_figure() -> np.ndarray:
     from ..geometry import make_primitive
-    from ..render import render_scene
     from ..scene import Camera, Light, Material, Node, Scene
     smooth = make_primitive("teapot", divisions=10)
     coarse = make_primitive("teapot", divisions=4)
@@ -242,5 +240,5 @@ def teapot_figure() -> np.ndarray:
                       (coarse, Material(color=(0.85, 0.85, 0.85), shading="phong", ks=(0.2, 0.2, 0.2),
                                         wireframe=(0.1, 0.1, 0.35)))):
         sc = Scene(nodes=[Node("teapot", mesh, mat)], camera=cam, lights=lights, background=(1, 1, 1))
-        imgs.append(render_scene(sc, 124, 124, samples=4))
+        imgs.append(render(sc, 124, 124, samples=4))
     return tile(imgs, ["shaded (Phong)", f"{coarse.triangle_count} triangles"])

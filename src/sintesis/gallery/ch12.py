@@ -9,15 +9,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, scene_path
+from . import entry, renderer, scaled_scene, scene_path
 from .compose import tile
 
 
 def _frames(name: str, times, size, cols=2, fmt="t = {:g} s") -> np.ndarray:
-    from ..render import Renderer
     from ..scene import load_scene
-    scene = load_scene(scene_path(name))
-    with Renderer(*size) as r:
+    scene = scaled_scene(load_scene(scene_path(name)))
+    with renderer(*size) as r:
         images = [r.render(scene, time=t) for t in times]
     return tile(images, [fmt.format(t) for t in times], cols=cols)
 
@@ -37,10 +36,9 @@ def figure_12_2() -> np.ndarray:
 @entry("particles-fire-spray", "Particle systems: fire and smoke (analytic), a bouncing spray (simulated)",
        spec=("C12.3",), chapter=12, source="Section 12.3")
 def particles_fire_spray() -> np.ndarray:
-    from ..render import Renderer
     from ..scene import load_scene
     fire, spray = load_scene(scene_path("particles_fire.toml")), load_scene(scene_path("particles_fountain.toml"))
-    with Renderer(82, 110) as r:
+    with renderer(82, 110) as r:
         images = [r.render(fire, time=5.0), r.render(spray, time=0.8), r.render(spray, time=4.0)]
     return tile(images, ["fire, smoke", "spray 0.8 s", "spray 4 s"], cols=3)
 
@@ -67,7 +65,6 @@ def camera_path() -> np.ndarray:
        "displacement, at two times", spec=("C13.5", "C12.1"), chapter=12, source="Listing 12.1")
 def listing_12_1_program() -> np.ndarray:
     from ..passes.animate import NOISE2D_SIZE
-    from ..render import Renderer
     from ..scene import build_scene
     from ..textures.noise import noise_texture2d
     # ruido: the noise image the built-in animation reads (seed 0), given to the listing as an image.
@@ -86,7 +83,7 @@ def listing_12_1_program() -> np.ndarray:
                         "objects": [{**ball, "program": "ondas"}]})
     builtin = build_scene({**base, "objects": [{**ball, "animate": {"displace_noise": {"s1": s1, "s2": s2}}}]})
     times = (0.0, 0.25)
-    with Renderer(124, 100) as r:
+    with renderer(124, 100) as r:
         images = [r.render(book, time=t) for t in times] + [r.render(builtin, time=t) for t in times]
     return tile(images, [f"listing 12.1, {t:g} s" for t in times] + [f"built-in, {t:g} s" for t in times],
                 cols=2)
@@ -96,7 +93,6 @@ def listing_12_1_program() -> np.ndarray:
        "alive or dead from tiempo) beside the built-in one, same particles, at two times",
        spec=("C13.5", "C13.4"), chapter=12, source="Section 12.3")
 def particles_program() -> np.ndarray:
-    from ..render import Renderer
     from ..scene import build_scene
     sparks = {"count": 900, "seed": 4, "emitter": {"shape": "disc", "radius": 0.15, "normal": [0, 1, 0]},
               "birth": {"distribution": "even", "min": 0.0, "max": 1.6}, "lifetime": [1.2, 2.0], "loop": True,
@@ -109,7 +105,7 @@ def particles_program() -> np.ndarray:
     book = build_scene({**base, "particles": [{**sparks, "vertex": "book:particles", "fragment": "book:particles"}]})
     builtin = build_scene({**base, "particles": [sparks]})
     times = (0.6, 2.4)
-    with Renderer(110, 124) as r:
+    with renderer(110, 124) as r:
         images = [r.render(book, time=t) for t in times] + [r.render(builtin, time=t) for t in times]
     return tile(images, [f"book, {t:g} s" for t in times] + [f"built-in, {t:g} s" for t in times],
                 cols=2)

@@ -24,23 +24,29 @@ def _font(size: int):
 
 
 def label(image: np.ndarray, text: str, size: int = 11, color=(0, 0, 0), background=(255, 255, 255)) -> np.ndarray:
-    """Add a caption strip under an image."""
+    """Add a caption strip under an image (``size``: the text's, in pixels of the small picture, at the
+    gallery's scale)."""
     from PIL import Image, ImageDraw
+    from . import px
     img = np.asarray(image)[..., :3]
     h, w = img.shape[:2]
-    strip = size + 6
+    size = px(size)
+    strip = size + px(6)
     canvas = Image.new("RGB", (w, h + strip), background)
     canvas.paste(Image.fromarray(img), (0, 0))
     draw = ImageDraw.Draw(canvas)
     font = _font(size)
     tw = draw.textlength(text, font=font)
-    draw.text(((w - tw) / 2, h + 2), text, fill=color, font=font)
+    draw.text(((w - tw) / 2, h + px(2)), text, fill=color, font=font)
     return np.asarray(canvas)
 
 
 def tile(images: Sequence[np.ndarray], labels: Sequence[str] | None = None, cols: int | None = None,
          gap: int = 4, background=(255, 255, 255)) -> np.ndarray:
-    """Lay images out in a grid (row-major), each optionally captioned."""
+    """Lay images out in a grid (row-major), each optionally captioned; ``gap`` (pixels of the small
+    picture) at the gallery's scale."""
+    from . import px
+    gap = px(gap)
     imgs = [np.asarray(i)[..., :3] for i in images]
     if labels is not None:
         imgs = [label(i, t, background=background) for i, t in zip(imgs, labels)]
