@@ -11,7 +11,8 @@ Controls (F1 shows them in the window):
   Front / Top / Side; Exit) followed by the scene's own ``menu`` entries;
 - the keys a scene binds to its parameters (``keys = ["q", "e"]``:
   decrease, increase by ``step``); Space: pause / run the scene's time;
-- F1: help; F12: save a screenshot; Esc: quit.
+- F1: help; F2: the teaching overlays of the scene's ``[debug]`` section on / off
+  (drawn by the renderer, as in headless images); F12: save a screenshot; Esc: quit.
 
 A scene with several ``views`` is shown through its main camera (one
 interactive view). Everything here is headless: the window feeds events in
@@ -43,6 +44,7 @@ import numpy as np
 from ..errors import SceneError
 from ..scene.camera import Camera
 from ..scene.scene import Scene
+from ..scene.sections.debug import DEBUG
 from . import events as ev
 from .app import App
 from .camera_control import CameraControl
@@ -53,7 +55,8 @@ WATCH_MS = 250.0  # how often the scene's files are polled (a save shows within 
 
 CLICK_SLOP = 3  # pixels a press may move and still be a click (a selection), not a drag
 FRAME_MS = 1000.0 / 60.0
-RESERVED = {ev.ESCAPE: "quit", "F1": "help", "F12": "screenshot"}
+RESERVED = {ev.ESCAPE: "quit", "F1": "help", "F2": "overlays", "F12": "screenshot"}
+OVERLAYS = DEBUG.key  # the scene-file section the F2 key hides and shows
 _VIEW_OF_VALUE = {FRONT: "front", TOP: "top", SIDE: "side"}
 
 
@@ -144,6 +147,7 @@ class Viewer(App):
         self.picker = None
         self.selection = None  # a sintesis.render.picking.Pick, or None
         self.show_help = False
+        self.show_overlays = True  # the scene's [debug] overlays (F2)
         self.screenshot_path = Path(screenshot)
         self.screenshot_requested = False
         self.fps = FpsCounter(self.clock)
@@ -362,6 +366,8 @@ class Viewer(App):
         c = self.control
         if key == "F1":
             self.show_help = not self.show_help
+        elif key == "F2":
+            self.show_overlays = not self.show_overlays
         elif key == "F12":
             self.screenshot_requested = True
         elif key in ("left", "right", "up", "down"):
@@ -483,6 +489,9 @@ class Viewer(App):
             r.resize(*self.size)
         frames = []
         if not self._broken:
+            # F2 off: the frame is drawn without the [debug] section (its technique runs only when present).
+            hidden = {} if self.show_overlays or OVERLAYS not in self.scene.extras else \
+                {OVERLAYS: self.scene.extras.pop(OVERLAYS)}
             try:
                 frames = r.draw(self.scene, time=self.time, camera=self.camera)
                 if self.selection is not None and frames:
@@ -493,6 +502,8 @@ class Viewer(App):
                 self._broken = True
                 self._show_error(exc)
                 frames = []
+            finally:
+                self.scene.extras.update(hidden)
         if self._broken:
             r.target.clear(tuple(self.scene.background) + (1.0,))
         r.target.resolve()
@@ -523,7 +534,7 @@ class Viewer(App):
                 ("wheel, + / -, PgUp / PgDn", "zoom"), ("arrows", "orbit in steps"),
                 ("Home", "scene camera"), ("End", "fit the whole scene"), ("Insert", "parallel / perspective"),
                 ("right button", "menu"), ("Space", "pause / run time"), ("F1", "this help"),
-                ("F12", f"save {self.screenshot_path}"), ("Esc", "quit")]
+                ("F2", "overlays ([debug]) on / off"), ("F12", f"save {self.screenshot_path}"), ("Esc", "quit")]
         by_param: dict[str, list[str]] = {}
         for key, (name, _) in self.bindings.items():
             by_param.setdefault(name, []).append(ev.describe_char(key))

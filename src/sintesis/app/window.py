@@ -30,6 +30,7 @@ from . import events as ev
 from .app import App
 from .hud import hud_text
 from .menus import Menu
+from .popup import POPUP, menu_items
 
 HELP_HINT = "use `sintesis render` to render images without a display"
 HELP_TITLE = "Keys (F1 to close)"
@@ -366,7 +367,7 @@ class Window:
     def _draw_menu(self) -> None:
         imgui, app = self.imgui, self.app
         if app.open_menu is None:
-            if self._menu_opened and imgui.begin_popup("##menu"):
+            if self._menu_opened and imgui.begin_popup(POPUP):
                 imgui.close_current_popup()  # closed by the application (Esc, or a choice made elsewhere)
                 imgui.end_popup()
             self._menu_opened = False
@@ -385,9 +386,9 @@ class Window:
             fw, _ = self.glfw.get_framebuffer_size(self.win)
             k = ww / max(1, fw)  # the app's framebuffer pixels → imgui's window coordinates
             imgui.set_next_window_pos(imgui.ImVec2(x * k, y * k))
-            imgui.open_popup("##menu")
+            imgui.open_popup(POPUP)
             self._menu_opened = True
-        if imgui.begin_popup("##menu"):
+        if imgui.begin_popup(POPUP):
             chosen = self._menu_items(menu)
             imgui.end_popup()
             if chosen is not None:
@@ -398,19 +399,8 @@ class Window:
             self._menu_opened = False
 
     def _menu_items(self, menu: Menu) -> tuple[Menu, Any] | None:
-        imgui = self.imgui
-        chosen = None
-        for e in menu.entries:
-            if e.separator:
-                imgui.separator()
-            elif e.submenu is not None:
-                if imgui.begin_menu(hud_text(e.label)):
-                    sub = self._menu_items(e.submenu)
-                    chosen = chosen or sub
-                    imgui.end_menu()
-            elif imgui.menu_item_simple(hud_text(e.label)):
-                chosen = (menu, e)
-        return chosen
+        # The same drawing makes the headless image of the menu (app/popup.py, figure 10.1).
+        return menu_items(self.imgui, menu)
 
     # --- the loop ------------------------------------------------------------
     def run(self, max_seconds: float | None = None) -> int:

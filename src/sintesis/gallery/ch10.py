@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import entry, scene_path
+from . import entry, px, renderer, scaled_scene, scene_path
 from .compose import tile
 
 
@@ -30,12 +30,11 @@ def _crane_viewer(size):
 @entry("section-10.3-ids", "Picking: each object in its own flat colour in an offscreen buffer (Listings 10.2, 10.3)",
        spec=("C10.3",), chapter=10, source="Section 10.3")
 def picking_ids() -> np.ndarray:
-    from ..render import Renderer
     from ..render.picking import Picker
     from ..scene import load_scene
     scene = load_scene(scene_path("picking.toml"))
-    with Renderer(124, 93) as r:
-        image = r.render(scene)
+    with renderer(124, 93) as r:
+        image = r.render(scaled_scene(scene))
         buf = Picker(r).id_buffer(scene)
     tri = np.where(buf.primitive >= 0, buf.primitive * 37 + buf.ids * 1000, 0)  # triangles, shuffled per object
     return tile([image, id_colors(buf.ids), id_colors(tri.astype(np.uint32))],
@@ -45,11 +44,10 @@ def picking_ids() -> np.ndarray:
 @entry("section-10.3-selection", "The viewer after a click on the load: the object found by picking, highlighted",
        spec=("C10.1", "C10.3"), chapter=10, source="Section 10.3")
 def selection() -> np.ndarray:
-    from ..render import Renderer
     from ..render.picking import Picker
     w, h = 256, 192
-    viewer = _crane_viewer((w, h))
-    with Renderer(w, h) as r:
+    viewer = _crane_viewer((px(w), px(h)))
+    with renderer(w, h) as r:
         viewer.attach_renderer(r)
         buf = Picker(r).id_buffer(viewer.scene, camera=viewer.camera)
         load = next(it.id for it in buf.items.values() if it.name.endswith("/load"))
@@ -59,3 +57,20 @@ def selection() -> np.ndarray:
         viewer.render()
         image = r.target.read()
     return tile([image], [f"selected: {viewer.selection.name if viewer.selection else 'none'}"])
+
+
+@entry("figure-10.1", "The viewer's pop-up menu (Listing 10.1 and the crane's entries), Parallel ▸ Top chosen, "
+       "drawn headless", spec=("C10.2",), chapter=10, source="Figure 10.1, Listing 10.1")
+def popup_menu() -> np.ndarray:
+    from ..app.popup import draw_open_menu
+    from . import quality
+    w, h = 256, 192
+    viewer = _crane_viewer((px(w), px(h)))
+    with renderer(w, h) as r:
+        viewer.attach_renderer(r)
+        viewer.dispatch_mouse("right", "down", px(8), px(88))  # the right button opens the menu at the cursor
+        viewer.render()
+        # imgui's pop-up, drawn by the window's own code, the cursor resting on Parallel, then Top
+        draw_open_menu(r, viewer, hover=("Parallel", "Top"), scale=quality().scale)
+        image = r.target.read()
+    return tile([image], ["right button ▸ Parallel ▸ Top"])
