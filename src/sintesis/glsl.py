@@ -226,22 +226,61 @@ def active_text(text: str) -> str:
 
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 _DECL = re.compile(r"(?:^|(?<=[;}]))\s*(?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|highp|mediump|lowp)\s+)*"
-                   r"(uniform|in|out)\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+([^;{}()]+);", re.M)
+                   r"(uniform|in|out)\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+([^;{}]+);", re.M)
+_CONST = re.compile(r"\bconst\s+(?:(?:highp|mediump|lowp)\s+)?u?int\s+(\w+)\s*=\s*(\d+)[uU]?\s*;")
+_DEFINE_NUMBER = re.compile(r"^\s*#\s*define\s+(\w+)\s+(\d+)[uU]?\s*$", re.M)
+
+
+@dataclass(frozen=True)
+class Variable:
+    """A declared variable: its GLSL type, array length (0: not an array; −1: sized by a name this
+    reader cannot resolve) and whether the declaration gives it a value (``uniform float k = 2.0``)."""
+
+    type: str
+    length: int = 0
+    initialized: bool = False
+
+
+def _split_top(text: str) -> list[str]:
+    """``a = vec2(1, 2), b`` → ``["a = vec2(1, 2)", "b"]``: commas outside brackets."""
+    parts, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            parts.append(text[start:i])
+            start = i + 1
+    parts.append(text[start:])
+    return [p.strip() for p in parts if p.strip()]
+
+
+def variables(text: str, kind: str = "uniform") -> dict[str, Variable]:
+    """The ``uniform`` (or ``in``/``out``) variables ``text`` declares, by name.
+
+    Comments are ignored; ``uniform vec4 Ka, Kd, Ks;`` declares three; an array may be sized by a
+    number, a ``const int`` or a ``#define`` of the text (Listing 9.3's ``const int tallaFiltro =
+    9``). Blocks (``uniform Lights { … }``) are not variables and are left out.
+    """
+    text = _COMMENTS.sub(" ", text)
+    consts = {m.group(1): int(m.group(2)) for m in _DEFINE_NUMBER.finditer(text)}
+    consts.update({m.group(1): int(m.group(2)) for m in _CONST.finditer(text)})
+    out: dict[str, Variable] = {}
+    for m in _DECL.finditer(text):
+        if m.group(1) != kind:
+            continue
+        for part in _split_top(m.group(3)):
+            name, eq, _ = part.partition("=")
+            a = re.fullmatch(r"(\w+)\s*(?:\[\s*(\w*)\s*\])?", name.strip())
+            if not a:
+                continue
+            size = a.group(2)
+            length = int(size) if size and size.isdigit() else consts.get(size, -1) if size else 0
+            out[a.group(1)] = Variable(m.group(2), length, bool(eq))
+    return out
 
 
 def declarations(text: str, kind: str = "uniform") -> dict[str, tuple[str, int]]:
-    """``{name: (type, array length or 0)}`` of the ``uniform`` (or ``in``/``out``) declarations in ``text``.
-
-    Comments are ignored; ``uniform vec4 Ka, Kd, Ks;`` declares three. Blocks
-    (``uniform Lights { … }``) are not variables and are left out.
-    """
-    out: dict[str, tuple[str, int]] = {}
-    for m in _DECL.finditer(_COMMENTS.sub(" ", text)):
-        if m.group(1) != kind:
-            continue
-        for part in m.group(3).split(","):
-            part = part.split("=")[0].strip()
-            a = re.fullmatch(r"(\w+)\s*(?:\[\s*(\d*)\s*\])?", part)
-            if a:
-                out[a.group(1)] = (m.group(2), int(a.group(2)) if a.group(2) else 0)
-    return out
+    """``{name: (type, array length or 0)}``: :func:`variables` without the initializers."""
+    return {name: (v.type, v.length) for name, v in variables(text, kind).items()}

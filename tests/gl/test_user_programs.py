@@ -433,3 +433,20 @@ def test_a_sampler_takes_a_texture_table_with_wrap_and_filter(tmp_path):
     raw["programs"]["t"]["uniforms"] = {"pattern": {"file": "ramp.png", "mode": "decal"}}
     with pytest.raises(SceneError, match="texture table takes file, wrap, filter.*unknown key 'mode'"):
         build_scene(raw, tmp_path / "s.toml")
+
+
+def test_an_array_sized_by_a_const_int_takes_its_values(tmp_path):
+    """``const int N = 3; uniform float w[N];`` (the way Listing 9.3 sizes its arrays): three values are
+    checked against N and reach the shader; four are one line naming the length."""
+    frag = ("const int N = 3;\nuniform float w[N];\nout vec4 c;\n"
+            "void main() { c = vec4(w[0] + w[1] + w[2], w[1], 0.0, 1.0); }\n")
+    write(tmp_path, {"v.vert": FLAT_VERT, "w.frag": frag})
+    raw = {"render": {"size": [8, 8]}, "camera": {"eye": [0, 0, 3]},
+           "programs": {"t": {"vertex": "v.vert", "fragment": "w.frag", "uniforms": {"w": [0.2, 0.4, 0.2]}}},
+           "objects": [{"mesh": {"primitive": "plane", "size": 4}, "transform": [{"rotate_x": 90}], "program": "t"}]}
+    with Renderer(8, 8) as r:
+        px = r.render(build_scene(raw, tmp_path / "s.toml"))[4, 4, :2].astype(int)
+    np.testing.assert_allclose(px, [round(0.8 * 255), round(0.4 * 255)], atol=1)
+    raw["programs"]["t"]["uniforms"]["w"] = [0.1, 0.2, 0.3, 0.4]
+    with pytest.raises(SceneError, match=r"float\[3\].*got 4 values"):
+        build_scene(raw, tmp_path / "s.toml")

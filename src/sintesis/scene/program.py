@@ -246,6 +246,9 @@ def _uniform_value(program: Program, name: str, v: Any, resolve) -> tuple[str, A
         raise SceneError(f"{label}: {name!r} is filled by sintesis every draw ({BUILTIN_UNIFORMS[name][1]}); "
                          "give your own uniform another name")
     glsl_type, length = program.declared[name]
+    if length < 0:
+        raise SceneError(f"{label}: the array's length is not a number, a const int or a #define sintesis can "
+                         "read, so the value cannot be checked")
     if glsl_type.startswith(("sampler", "isampler", "usampler")):
         kind = glsl_type.lstrip("iu")
         if kind not in TEXTURE_KINDS:

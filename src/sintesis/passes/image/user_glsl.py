@@ -40,7 +40,6 @@ fraction (``1/9``); a ``float[9]`` also takes a filter of Table 9.1 by name
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -75,13 +74,8 @@ _KINDS = {"float": "f", "int": "i", "uint": "u", "bool": "b"}
 _DTYPES = {"f": np.float32, "i": np.int32, "u": np.uint32, "b": np.int32}
 
 
-@dataclass(frozen=True)
-class Uniform:
-    """A declared uniform: its GLSL type, array length (0: not an array) and whether it has an initializer."""
-
-    type: str
-    length: int = 0
-    initialized: bool = False
+class Uniform(glsl.Variable):
+    """A declared uniform (:class:`sintesis.glsl.Variable`) and what values it takes."""
 
     @property
     def sampler(self) -> bool:
@@ -148,53 +142,10 @@ def assemble(spec: str | Path) -> tuple[glsl.Source, str]:
 
 # --------------------------------------------------------------------------- declarations
 
-_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
-_CONST = re.compile(r"\bconst\s+(?:(?:highp|mediump|lowp)\s+)?u?int\s+(\w+)\s*=\s*(\d+)[uU]?\s*;")
-_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)\s+(\d+)[uU]?\s*$", re.M)
-_UNIFORM = re.compile(r"(?:^|(?<=[;}]))\s*(?:layout\s*\([^)]*\)\s*)?uniform\s+([^;{]*?);", re.M)
-
-
-def _split_top(text: str) -> list[str]:
-    """``a = vec2(1, 2), b`` → ``["a = vec2(1, 2)", "b"]``: commas outside brackets."""
-    parts, depth, start = [], 0, 0
-    for i, ch in enumerate(text):
-        if ch in "([":
-            depth += 1
-        elif ch in ")]":
-            depth -= 1
-        elif ch == "," and depth == 0:
-            parts.append(text[start:i])
-            start = i + 1
-    parts.append(text[start:])
-    return [p.strip() for p in parts if p.strip()]
-
-
 def uniforms(text: str) -> dict[str, Uniform]:
-    """The uniforms ``text`` declares, arrays sized by a number, a ``const int`` or a ``#define``.
-
-    Listing 9.3 sizes its arrays with ``const int tallaFiltro = 9``; blocks
-    (``uniform Name { … }``) are not variables and are left out.
-    """
-    text = _COMMENTS.sub(" ", text)
-    consts = {m.group(1): int(m.group(2)) for m in _DEFINE.finditer(text)}
-    consts.update({m.group(1): int(m.group(2)) for m in _CONST.finditer(text)})
-    out: dict[str, Uniform] = {}
-    for m in _UNIFORM.finditer(text):
-        words = m.group(1).split(None, 1)
-        while words and words[0] in ("highp", "mediump", "lowp"):
-            words = words[1].split(None, 1) if len(words) > 1 else []
-        if len(words) < 2:
-            continue
-        gtype, rest = words
-        for part in _split_top(rest):
-            name, eq, _ = part.partition("=")
-            a = re.fullmatch(r"(\w+)\s*(?:\[\s*(\w*)\s*\])?", name.strip())
-            if not a:
-                continue
-            size = a.group(2)
-            length = int(size) if size and size.isdigit() else consts.get(size, -1) if size else 0
-            out[a.group(1)] = Uniform(gtype, length, bool(eq))
-    return out
+    """The uniforms ``text`` declares (:func:`sintesis.glsl.variables`), arrays sized by a number, a
+    ``const int`` or a ``#define``: Listing 9.3 sizes its arrays with ``const int tallaFiltro = 9``."""
+    return {name: Uniform(v.type, v.length, v.initialized) for name, v in glsl.variables(text, "uniform").items()}
 
 
 def inputs(text: str) -> dict[str, tuple[str, int]]:
