@@ -13,7 +13,6 @@ import sys
 
 import pytest
 
-from .test_viewer_window import xvfb  # noqa: F401 — the fixture
 
 pytestmark = pytest.mark.window
 

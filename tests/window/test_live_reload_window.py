@@ -8,31 +8,18 @@ where Xvfb, xdotool or the viewer's packages are missing (``make system`` instal
 
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
-from PIL import Image
 
 from ..gl.test_live_reload import SCENE, VERT, frag, save
-from .test_viewer_window import Lines, xdo, xvfb  # noqa: F401 — the fixture
+from .viewer_process import viewing
 
 pytestmark = pytest.mark.window
 W, H = 320, 240
 # A quad that leaves background around it, in the window's lower half (the overlays are at the top).
 SMALL = SCENE.replace("size = 4", "size = 0.8").replace("{ rotate_x = 90 }", "{ translate = [0, -0.5, 0] }, { rotate_x = 90 }")
-
-
-def shot(wid, display, out: Lines, path: Path, name: str) -> np.ndarray:
-    xdo(display, "key", "--window", wid, "F12")
-    assert out.wait_for("saved:") == f"saved: {path}"
-    shutil.copy(path, path.with_name(f"window-{name}.png"))  # kept beside it, to look at when this fails
-    return np.asarray(Image.open(path).convert("RGB")).astype(int)
 
 
 def test_a_save_reloads_the_window_an_error_keeps_the_picture_and_a_fix_brings_it_back(xvfb, tmp_path):
@@ -42,42 +29,26 @@ def test_a_save_reloads_the_window_an_error_keeps_the_picture_and_a_fix_brings_i
     save(shader, frag("1.0, 0.5, 0.25"))
     save(tmp_path / "scene.toml", SMALL)
     png = tmp_path / "window.png"
-    env = {**os.environ, "DISPLAY": xvfb, "PYTHONUNBUFFERED": "1"}
-    env.pop("SINTESIS_GL_BACKEND", None)
-    proc = subprocess.Popen([sys.executable, "-m", "sintesis.cli", "view", "scene.toml", "--size", f"{W}x{H}",
-                             "--screenshot", str(png), "--max-seconds", "40"],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
-    try:
-        out, err = Lines(proc.stdout), Lines(proc.stderr)
-        out.wait_for("viewing", timeout=15)
-        wid = xdo(xvfb, "search", "--sync", "--name", "sintesis").stdout.split()[0]
-        first = shot(wid, xvfb, out, png, "first")
+    with viewing(xvfb, "scene.toml", tmp_path, "--size", f"{W}x{H}", "--screenshot", png, max_seconds=40) as v:
+        first = v.shot(png, "first")
         for _ in range(3):
-            xdo(xvfb, "key", "--window", wid, "minus")          # zoom out: the user's camera, not the file's
+            v.key("minus")                                       # zoom out: the user's camera, not the file's
         time.sleep(0.3)
-        zoomed = shot(wid, xvfb, out, png, "zoomed")
+        zoomed = v.shot(png, "zoomed")
         save(shader, frag("0.2, 0.4, 0.6"))
-        assert out.wait_for("reloaded", timeout=5).startswith("reloaded scene.toml in ")
-        edited = shot(wid, xvfb, out, png, "edited")
+        assert v.out.wait_for("reloaded", timeout=5).startswith("reloaded scene.toml in ")
+        edited = v.shot(png, "edited")
         save(shader, frag("0.2, 0.4 0.6"))                       # a syntax error on line 3
-        error = err.wait_for("sintesis view: error:", timeout=5)
+        error = v.err.wait_for("sintesis view: error:", timeout=5)
         assert "colour.frag:3:" in error, error
         time.sleep(0.2)
-        broken = shot(wid, xvfb, out, png, "broken")                       # the window still answers
+        broken = v.shot(png, "broken")                           # the window still answers
         save(shader, frag("0.8, 0.6, 0.4"))
-        out.wait_for("reloaded", timeout=5)
-        fixed = shot(wid, xvfb, out, png, "fixed")
-        xdo(xvfb, "key", "--window", wid, "Escape", check=False)
-        assert proc.wait(10) == 0
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait(5)
-    time.sleep(0.1)
-    while not err.q.empty():
-        err.seen.append(err.q.get())
-    assert not any("Traceback" in line or "warning" in line for line in err.seen), err.seen
-    assert all(line.startswith("sintesis view: error: ") for line in err.seen), err.seen
+        v.out.wait_for("reloaded", timeout=5)
+        fixed = v.shot(png, "fixed")
+    errors = v.err.all()
+    assert not any("Traceback" in line or "warning" in line for line in errors), errors
+    assert all(line.startswith("sintesis view: error: ") for line in errors), errors
     bg = np.zeros(3, int)
 
     def quad(img, colour):

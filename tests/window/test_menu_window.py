@@ -7,17 +7,13 @@ Skipped where Xvfb, xdotool or the viewer's packages are missing (``make system`
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 
 from ..conftest import EXAMPLES
-from .test_live_reload_window import shot
-from .test_viewer_window import Lines, xdo, xvfb  # noqa: F401 — the fixture
+from .viewer_process import viewing, xdo
 
 pytestmark = pytest.mark.window
 SCENE = EXAMPLES / "scenes" / "crane.toml"
@@ -44,31 +40,17 @@ def test_the_headless_menu_is_the_one_the_window_shows(xvfb, tmp_path):
     rows, image = headless_menu()
     at = {r.path: tuple(int(round(c)) for c in r.center) for r in rows}
     png = tmp_path / "window.png"
-    env = {**os.environ, "DISPLAY": xvfb, "PYTHONUNBUFFERED": "1"}
-    env.pop("SINTESIS_GL_BACKEND", None)
-    proc = subprocess.Popen([sys.executable, "-m", "sintesis.cli", "view", str(SCENE), "--size", f"{W}x{H}",
-                             "--samples", "0", "--screenshot", str(png), "--max-seconds", "30"],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
-    try:
-        out = Lines(proc.stdout)
-        out.wait_for("viewing", timeout=15)
-        wid = xdo(xvfb, "search", "--sync", "--name", "sintesis").stdout.split()[0]
-        xdo(xvfb, "mousemove", "--window", wid, *CLICK, "click", "3")
+    with viewing(xvfb, SCENE, tmp_path, "--size", f"{W}x{H}", "--samples", "0", "--screenshot", png) as v:
+        xdo(xvfb, "mousemove", "--window", v.wid, *CLICK, "click", "3")
         time.sleep(0.4)
-        xdo(xvfb, "mousemove", "--window", wid, *at[("Parallel",)])
+        xdo(xvfb, "mousemove", "--window", v.wid, *at[("Parallel",)])
         time.sleep(0.6)                                   # imgui opens a submenu the cursor rests on
-        xdo(xvfb, "mousemove", "--window", wid, *at[("Parallel", "Top")])
+        xdo(xvfb, "mousemove", "--window", v.wid, *at[("Parallel", "Top")])
         time.sleep(0.4)
-        window = shot(wid, xvfb, out, png, "menu")
-        xdo(xvfb, "key", "--window", wid, "Escape")       # closes the pop-up
+        window = v.shot(png, "menu")
+        v.key("Escape")                                   # closes the pop-up
         time.sleep(0.2)
-        xdo(xvfb, "key", "--window", wid, "Escape", check=False)  # quits
-        assert proc.wait(10) == 0
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait(5)
-    err = proc.stderr.read()
+    err = "\n".join(v.err.all())
     assert "Traceback" not in err and "warning" not in err, err
     # Inside each pop-up window (the menu and the open submenu), the window's pixels are the headless ones.
     for level in (0, 1):

@@ -6,9 +6,6 @@ Skipped where Xvfb, xdotool or the viewer's packages are missing (``make system`
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
 import time
 
 import numpy as np
@@ -18,8 +15,7 @@ from sintesis.scene import load_scene
 from sintesis.scene.sections.debug import AXIS_COLORS
 
 from ..gl.test_viewer_overlays import SCENE, H, W, axis_pixels, near
-from .test_live_reload_window import shot
-from .test_viewer_window import Lines, xdo, xvfb  # noqa: F401 — the fixture
+from .viewer_process import viewing
 
 pytestmark = pytest.mark.window
 
@@ -33,29 +29,15 @@ def test_the_window_shows_the_axes_of_debug_and_f2_toggles_them(xvfb, tmp_path):
     with Renderer(W, H) as r:
         headless = r.render(scene)[..., :3].astype(int)
     png = tmp_path / "window.png"
-    env = {**os.environ, "DISPLAY": xvfb, "PYTHONUNBUFFERED": "1"}
-    env.pop("SINTESIS_GL_BACKEND", None)
-    proc = subprocess.Popen([sys.executable, "-m", "sintesis.cli", "view", str(scene_file), "--size", f"{W}x{H}",
-                             "--screenshot", str(png), "--max-seconds", "30"],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
-    try:
-        out = Lines(proc.stdout)
-        out.wait_for("viewing", timeout=15)
-        wid = xdo(xvfb, "search", "--sync", "--name", "sintesis").stdout.split()[0]
-        shown = shot(wid, xvfb, out, png, "axes")
-        xdo(xvfb, "key", "--window", wid, "F2")
+    with viewing(xvfb, scene_file, tmp_path, "--size", f"{W}x{H}", "--screenshot", png) as v:
+        shown = v.shot(png, "axes")
+        v.key("F2")
         time.sleep(0.3)
-        hidden = shot(wid, xvfb, out, png, "no-axes")
-        xdo(xvfb, "key", "--window", wid, "F2")
+        hidden = v.shot(png, "no-axes")
+        v.key("F2")
         time.sleep(0.3)
-        again = shot(wid, xvfb, out, png, "axes-again")
-        xdo(xvfb, "key", "--window", wid, "Escape", check=False)  # quits (the window is gone before key-up)
-        assert proc.wait(10) == 0
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait(5)
-    err = proc.stderr.read()
+        again = v.shot(png, "axes-again")
+    err = "\n".join(v.err.all())
     assert "Traceback" not in err and "warning" not in err, err
     assert shown.shape == (H, W, 3)
     for k, pts in pixels.items():

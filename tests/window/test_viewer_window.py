@@ -10,11 +10,9 @@ packages are missing (``make system`` installs the first two).
 from __future__ import annotations
 
 import os
-import queue
 import shutil
 import subprocess
 import sys
-import threading
 import time
 
 import numpy as np
@@ -22,72 +20,11 @@ import pytest
 from PIL import Image
 
 from ..conftest import EXAMPLES
+from .viewer_process import viewing, xdo
 
 pytestmark = pytest.mark.window
 SCENE = EXAMPLES / "scenes" / "picking.toml"
 W, H = 320, 240
-
-
-def _require():
-    for tool in ("Xvfb", "xdotool"):
-        if shutil.which(tool) is None:
-            pytest.skip(f"{tool} not found (Debian/Ubuntu: apt-get install xvfb xdotool, or `make system`)")
-    for mod in ("glfw", "imgui_bundle", "OpenGL"):
-        pytest.importorskip(mod, reason=f"the viewer needs {mod}")
-
-
-@pytest.fixture
-def xvfb():
-    _require()
-    r, w = os.pipe()
-    proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "640x480x24", "-nolisten", "tcp"],
-                            pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(w)
-    try:
-        number = b""
-        deadline = time.monotonic() + 10
-        with os.fdopen(r, "rb", buffering=0) as f:
-            while not number.endswith(b"\n") and time.monotonic() < deadline:
-                c = f.read(1)
-                if not c:
-                    break
-                number += c
-        if not number.strip():
-            pytest.skip("Xvfb did not start")
-        yield f":{number.strip().decode()}"
-    finally:
-        proc.terminate()
-        proc.wait(5)
-
-
-class Lines:
-    """A subprocess's stdout, line by line, with waits."""
-
-    def __init__(self, stream):
-        self.q: queue.Queue[str] = queue.Queue()
-        self.seen: list[str] = []
-        threading.Thread(target=self._pump, args=(stream,), daemon=True).start()
-
-    def _pump(self, stream):
-        for line in stream:
-            self.q.put(line.rstrip("\n"))
-
-    def wait_for(self, prefix: str, timeout: float = 8.0) -> str:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            try:
-                line = self.q.get(timeout=0.1)
-            except queue.Empty:
-                continue
-            self.seen.append(line)
-            if line.startswith(prefix):
-                return line
-        raise AssertionError(f"no line starting {prefix!r} within {timeout} s; got {self.seen}")
-
-
-def xdo(display, *args, check=True):
-    return subprocess.run(["xdotool", *map(str, args)], env={**os.environ, "DISPLAY": display},
-                          capture_output=True, text=True, timeout=10, check=check)
 
 
 def plain_render_and_ids(w=W, h=H):
@@ -116,15 +53,8 @@ def test_click_selects_menu_opens_and_screenshot_shows_it(xvfb, tmp_path):
     x, y = int(np.median(xs)), int(np.median(ys))
     assert mask[y - 2:y + 3, x - 2:x + 3].all()
     shot = tmp_path / "window.png"
-    env = {**os.environ, "DISPLAY": xvfb, "PYTHONUNBUFFERED": "1"}
-    env.pop("SINTESIS_GL_BACKEND", None)
-    proc = subprocess.Popen([sys.executable, "-m", "sintesis.cli", "view", str(SCENE), "--size", f"{W}x{H}",
-                             "--screenshot", str(shot), "--max-seconds", "30"],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
-    try:
-        out = Lines(proc.stdout)
-        out.wait_for("viewing", timeout=15)
-        wid = xdo(xvfb, "search", "--sync", "--name", "sintesis").stdout.split()[0]
+    with viewing(xvfb, SCENE, tmp_path, "--size", f"{W}x{H}", "--screenshot", shot) as v:
+        wid, out = v.wid, v.out
         xdo(xvfb, "mousemove", "--window", wid, x, y, "click", "1")
         assert out.wait_for("selected:") == "selected: sphere"
         xdo(xvfb, "key", "--window", wid, "F12")
@@ -147,13 +77,7 @@ def test_click_selects_menu_opens_and_screenshot_shows_it(xvfb, tmp_path):
         xdo(xvfb, "key", "--window", wid, "F12")
         out.wait_for("saved:")
         resized = np.asarray(Image.open(shot).convert("RGB"))
-        xdo(xvfb, "key", "--window", wid, "Escape", check=False)  # quits (the window is gone before key-up)
-        assert proc.wait(10) == 0
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait(5)
-    err = proc.stderr.read()
+    err = "\n".join(v.err.all())
     assert "Traceback" not in err and "warning" not in err, err
     assert selected.shape == (H, W, 3)
     # The window shows the renderer's own frame: away from the overlays it is the headless image.
