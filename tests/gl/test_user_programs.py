@@ -450,3 +450,26 @@ def test_an_array_sized_by_a_const_int_takes_its_values(tmp_path):
     raw["programs"]["t"]["uniforms"]["w"] = [0.1, 0.2, 0.3, 0.4]
     with pytest.raises(SceneError, match=r"float\[3\].*got 4 values"):
         build_scene(raw, tmp_path / "s.toml")
+
+
+def test_the_books_light_position_is_mirrored_inside_a_mirror():
+    """Inside a mirror the reader's ``Lp`` is the mirrored light's, like the built-in lights block: the
+    reflection of a Listing 5.3 sphere is lit as the built-in Phong sphere's reflection is."""
+    from sintesis.gallery.ch05 import LISTING_LIGHT, LISTING_MATERIAL
+    def scene(program):
+        ball = {"name": "ball", "mesh": {"primitive": "sphere", "segments": 96, "rings": 48},
+                "material": dict(LISTING_MATERIAL, shading="phong"), "transform": [{"translate": [0, 1.2, 0]}]}
+        if program:
+            ball["program"] = program
+        return build_scene({"render": {"background": [0, 0, 0]},
+                            "camera": {"eye": [0.0, 2.0, 5.0], "target": [0.0, 0.3, 0.0], "fovy": 50.0},
+                            "lights": [dict(LISTING_LIGHT, position=[2.0, 3.0, 1.0])],
+                            "objects": [{"name": "floor", "mesh": {"primitive": "plane", "size": 6},
+                                         "material": {"color": [0, 0, 0], "shading": "unlit"}}, ball],
+                            "mirrors": [{"object": "floor", "alpha": 0.0}]})
+    with Renderer(96, 96) as r:
+        book = r.render(scene("book:listing-5.3"))[..., :3].astype(int)
+        builtin = r.render(scene(None))[..., :3].astype(int)
+    lit = builtin.max(-1) > 20
+    assert lit[60:].sum() > 200  # the reflection, below the floor's horizon
+    assert np.abs(book - builtin).max() <= 3

@@ -258,7 +258,7 @@ def overlay(d: sec.Debug, frame: Frame) -> Overlay:
         lo, hi = scene.bounds(items=frame.items)
         centre, radius = (lo + hi) / 2, max(float(np.linalg.norm(hi - lo)) / 2, 1e-3)
         s = float(d.lights) if d.lights is not True else 0.08 * radius
-        for light in scene.lights_at(env):
+        for light in frame.lights:
             c = sec.LIGHT_COLOR
             if light.type in ("point", "spot"):
                 p = np.asarray(light.position, float)
@@ -295,7 +295,7 @@ def overlay(d: sec.Debug, frame: Frame) -> Overlay:
         if not items:
             continue
         P, N = surface_point(items[0], v.point)
-        lights = scene.lights_at(env)
+        lights = frame.lights
         found = [l for l in lights if l.name == v.light] if isinstance(v.light, str) else \
             lights[v.light:v.light + 1] if 0 <= v.light < len(lights) else []
         if not found:

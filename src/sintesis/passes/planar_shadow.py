@@ -52,7 +52,7 @@ def shadow_matrix(light, plane: np.ndarray) -> np.ndarray:
 
 
 def draw(renderer, frame: Frame, spec: sections.Shadows, planes: dict) -> None:
-    light = sections.resolve_light(frame.scene.lights_at(frame.env), spec.light)
+    light = sections.resolve_light(frame.lights, spec.light)
     receivers = [it for it in frame.items if matches(it, spec.receiver)]
     receiving = {it.id for it in receivers}
     casters = [it for it in frame.items if not it.material.transparent and it.id not in receiving

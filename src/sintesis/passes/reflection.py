@@ -79,7 +79,7 @@ def draw_mirrors(renderer, frame: Frame, planes: dict) -> None:
     specs = sections.mirrors(frame.scene.extras["mirrors"])
     mirror_items = {it.id: (it, spec) for spec in specs for it in frame.items if matches(it, spec.object)}
     eye = camera_position(frame.view)
-    lights = frame.scene.lights_at(frame.env)
+    lights = frame.lights
     for it, spec in mirror_items.values():
         got = mirror_matrix(*item_plane(planes, it, spec.tolerance, "mirror"), eye)
         if got is None:

@@ -86,7 +86,7 @@ def _up(d: np.ndarray) -> np.ndarray:
 
 def prepare(renderer, frame: Frame, spec: sections.Shadows, targets: dict) -> None:
     """Draw the depth from the light and turn on ``SHADOW_MAP`` for this frame's material programs."""
-    lights = frame.scene.lights_at(frame.env)
+    lights = frame.lights
     light = sections.resolve_light(lights, spec.light)
     index = next(i for i, l in enumerate(lights) if l is light)
     casters = [it for it in frame.items if not it.material.transparent

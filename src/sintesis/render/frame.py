@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -36,3 +37,13 @@ class Frame:
     per_fragment: bool = False  # a technique shades per fragment (a shadow map): Gouraud objects use Phong
     reflection: np.ndarray | None = None  # inside a mirror: M of eq 7.3 (environment maps look up M·R)
     shadow_world_to_map: np.ndarray | None = None  # a shadow map's world → map matrix (a mirror re-aims it)
+
+    @cached_property
+    def lights(self) -> list:
+        """The scene's lights at this frame's parameter values (evaluated once per frame)."""
+        return self.scene.lights_at(self.env)
+
+    @property
+    def world_to_eye(self) -> np.ndarray:
+        """What takes a world point to eye space as drawn now: the view, times M inside a mirror."""
+        return self.view if self.reflection is None else self.view @ self.reflection

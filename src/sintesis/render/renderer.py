@@ -199,7 +199,7 @@ class Renderer:
         frame.target.use()
         ctx.viewport = frame.viewport
         ctx.scissor = frame.viewport
-        self.lights_ubo.write(pack_lights(frame.scene.lights_at(frame.env), frame.view))
+        self.lights_ubo.write(pack_lights(frame.lights, frame.view))
         scene = frame.scene
         with self.state(depth_test=scene.depth_test, framebuffer=frame.target.fbo):
             # The environment behind everything, then the light's view or the projected shadows (7.3),

@@ -106,11 +106,11 @@ def bind_builtins(renderer, prog, item, frame, model: np.ndarray) -> None:
     n = prog.size_of("color")
     if n:
         prog["color"] = _vec((*m.color, m.alpha), n)
-    lights = frame.scene.lights_at(frame.env)
+    lights = frame.lights
     prog.set_if_present("light_count", len(lights))
     if lights and any(k in prog for k in ("Lp", "La", "Ld", "Ls")):
         first = lights[0]
-        v = np.asarray(frame.view, dtype=np.float64)
+        v = np.asarray(frame.world_to_eye, dtype=np.float64)  # inside a mirror, the mirrored light
         if first.type == "directional":
             d = v[:3, :3] @ -np.asarray(first.direction, dtype=np.float64)
             lp = (*(d / np.linalg.norm(d)), 0.0)
