@@ -9,6 +9,7 @@ line per problem, no traceback, no output file.
 from __future__ import annotations
 
 import copy
+import os
 import textwrap
 from pathlib import Path
 
@@ -20,6 +21,7 @@ import skimage.data
 from sintesis import imaging
 from sintesis.errors import ParameterError, SceneError, ShaderError
 from sintesis.images import read_image, write_image
+from sintesis.passes.post import POST_PROCESSING
 from sintesis.render import Renderer
 from sintesis.scene import build_scene, load_scene
 
@@ -449,3 +451,25 @@ def test_a_post_shader_gets_the_frames_time(tmp_path):
         for t in (0.0, 1.0, 2.0):
             px = r.render(scene, time=t)[8, 8, :3].astype(int)
             np.testing.assert_allclose(px, [round(255 * t / 4)] * 3, atol=1)
+
+
+def test_a_post_shader_is_made_once_and_again_when_its_file_changes(tmp_path):
+    """The renderer keeps the post steps it made (the shader is not read every frame) and makes them
+    again when the shader's file changes: an edit shows in the next frame of the same renderer."""
+    write(tmp_path, {"scene.toml": SCENE.replace('"fx.frag"', '"grey.frag"'),
+                     "grey.frag": "uniform sampler2D imagen;\nuniform vec3 tint;\nin vec2 coordenadaTextura;\n"
+                                  "out vec4 c;\nvoid main() { c = vec4(vec3(0.25) + 0.0 * tint, 1.0)"
+                                  " + 0.0 * texture(imagen, coordenadaTextura); }\n"})
+    scene = load_scene(tmp_path / "scene.toml")
+    with Renderer(16, 16) as r:
+        first = r.render(scene)[8, 8, :3].astype(int)
+        steps = r.technique_state(POST_PROCESSING)
+        made = steps.passes
+        r.render(scene)
+        assert steps.passes is made  # the same steps: nothing read again
+        frag = tmp_path / "grey.frag"
+        frag.write_text(frag.read_text().replace("vec3(0.25)", "vec3(0.75)"))
+        os.utime(frag, ns=(frag.stat().st_mtime_ns + 10**9,) * 2)  # a later time, whatever the clock's grain
+        second = r.render(scene)[8, 8, :3].astype(int)
+    np.testing.assert_allclose(first, [64] * 3, atol=1)
+    np.testing.assert_allclose(second, [191] * 3, atol=1)
