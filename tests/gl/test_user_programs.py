@@ -280,12 +280,10 @@ def test_a_sampler_cube_takes_a_folder_of_faces_listing_8_1():
     """Listing 8.1 reads ``mapa``, a samplerCube given the same six-face folder as the built-in
     environment map. The listing reflects per vertex (as printed), the built-in per fragment: the
     two agree except where the interpolated vector crosses an edge of the sky's pattern."""
-    import tomllib
-    from sintesis.gallery import scene_path
+    from sintesis.gallery import scene_path, scene_table
     from sintesis.gallery.ch08 import _with_program
     path = scene_path("ch8_environment.toml")
-    with open(path, "rb") as f:
-        table = tomllib.load(f)
+    table = scene_table(path.name)
     table.pop("skybox")
     table["objects"][0]["environment"] = {"map": "cubemap", "amount": 1.0}
     book = _with_program(table, {"vertex": "book:listing-8.1", "fragment": "book:listing-8.1",

@@ -206,6 +206,14 @@ def scene_path(name: str) -> Path:
     return examples_dir() / "scenes" / name
 
 
+def scene_table(name: str) -> dict:
+    """``examples/scenes/NAME`` read as a TOML table, for an entry that changes a key before building it
+    (with :func:`sintesis.scene.build_scene` and :func:`scene_path` for the folder its files are in)."""
+    import tomllib
+    with open(scene_path(name), "rb") as f:
+        return tomllib.load(f)
+
+
 def render_file(name: str, size: tuple[int, int] | None = None, sets: tuple[str, ...] = (), time: float = 0.0,
                 samples: int | None = None) -> np.ndarray:
     """Render one of the example scenes (``examples/scenes/NAME``) for a gallery entry: ``size`` (default the

@@ -24,13 +24,11 @@ def listing_1_1() -> np.ndarray:
 @entry("listing-1.2-program", "Listing 1.2 as a program file (book:listing-1.2) beside the built-in unlit program",
        spec=("C13.5", "C1.3"), chapter=1, source="Listing 1.2")
 def listing_1_2_program() -> np.ndarray:
-    import tomllib
     from ..scene import build_scene
-    from . import scene_path
+    from . import scene_path, scene_table
     from .compose import tile
     path = scene_path("listing_1_2.toml")
-    with open(path, "rb") as f:
-        table = tomllib.load(f)
+    table = scene_table(path.name)
     # The listing does not transform the vertex: the triangle's coordinates are already clip coordinates,
     # and the scene's camera (an ortho view of −1..1 from +Z) maps x and y to themselves.
     table["objects"][0]["program"] = "book:listing-1.2"

@@ -218,12 +218,10 @@ def strips() -> np.ndarray:
 @entry("listing-2.3-program", "Listing 2.3 as a program file (book:listing-2.3): position and colour attributes, "
        "beside the built-in unlit program", spec=("C13.5", "C2.8"), chapter=2, source="Listing 2.3")
 def listing_2_3_program() -> np.ndarray:
-    import tomllib
     from ..scene import build_scene
-    from . import scene_path
+    from . import scene_path, scene_table
     path = scene_path("exercise_2_3.toml")
-    with open(path, "rb") as f:
-        table = tomllib.load(f)
+    table = scene_table(path.name)
     # Like Listing 1.2 the listing uses the position as given (clip coordinates); an ortho view of −1..1
     # from +Z maps x and y to themselves, so the built-in program, drawn through it, shows the same.
     table["camera"].update(left=-1.0, right=1.0, bottom=-1.0, top=1.0)

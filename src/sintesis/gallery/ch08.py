@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import entry, magnify, render, render_file, scene_path
+from . import entry, magnify, render, render_file, scene_path, scene_table
 from .compose import tile
 
 FACE_FILES = ("posx", "negx", "posy", "negy", "posz", "negz")  # GL order +X, −X, +Y, −Y, +Z, −Z
@@ -150,10 +150,8 @@ def listing_8_3_program() -> np.ndarray:
 @entry("listing-8.1-program", "Listing 8.1 as a program file (book:listing-8.1) beside the built-in environment map",
        spec=("C13.5", "C8.1"), chapter=8, source="Listing 8.1")
 def listing_8_1_program() -> np.ndarray:
-    import tomllib
     path = scene_path("ch8_environment.toml")
-    with open(path, "rb") as f:
-        table = tomllib.load(f)
+    table = scene_table(path.name)
     obj = table["objects"][0]
     obj["environment"] = {"map": "cubemap", "amount": 1.0}  # a perfect mirror, as the listing draws it
     # mapa, the listing's samplerCube, takes the same folder of six faces as the built-in.
@@ -168,13 +166,11 @@ def listing_8_1_program() -> np.ndarray:
        "(book:listing-8.4) beside the built-in solid texture", spec=("C13.5", "C8.3"), chapter=8,
        source="Listing 8.4, section 8.3")
 def listing_8_4_program() -> np.ndarray:
-    import tomllib
     from ..passes.solid_texture import NOISE_OCTAVES, NOISE_SCALE
     from ..scene import build_scene
     from ..textures import Texture3D, noise_texture3d
     path = scene_path("ch8_solid.toml")
-    with open(path, "rb") as f:
-        table = tomllib.load(f)
+    table = scene_table(path.name)
     s1, s2 = 2.0, 1.2
     obj = table["objects"][0]
     obj["material"]["shading"] = "gouraud"  # the listing lights per vertex (Listing 5.2)
