@@ -125,9 +125,24 @@ class Mesh:
             n = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
         return n
 
-    def with_smooth_normals(self) -> "Mesh":
-        """Vertex normals as the area-weighted sum of the adjacent faces' normals."""
+    def with_smooth_normals(self, crease_angle: float | None = None) -> "Mesh":
+        """Vertex normals as the area-weighted sum of the adjacent faces' normals.
+
+        With ``crease_angle`` (degrees), coincident positions are welded first (a mesh whose
+        triangles do not share vertices, as STL stores them, becomes smooth) and only faces within
+        the angle of each other are averaged: sharper edges stay sharp (:func:`.weld.smooth_normals`).
+        The result then has one vertex per distinct (vertex, normal) pair.
+        """
         t = self.triangles()
+        if crease_angle is not None:
+            from .weld import smooth_normals
+            normals, _ = smooth_normals(self.positions, t, crease_angle)
+            corner = t.reshape(-1).astype(np.int64)
+            rows = np.concatenate([corner[:, None].astype(np.float64), np.round(normals, 6)], axis=1)
+            _, first, inverse = np.unique(rows, axis=0, return_index=True, return_inverse=True)
+            attrs = {k: v[corner[first]] for k, v in self.attributes.items() if k != "normal"}
+            attrs["normal"] = normals[first]
+            return Mesh(attrs, inverse.reshape(-1).astype(np.uint32), "triangles", self.name)
         fn = self.face_normals(normalize=False)  # length = 2·area: area weighting for free
         vn = np.zeros((self.vertex_count, 3))
         for k in range(3):
@@ -182,30 +197,35 @@ class Mesh:
     # --- topology checks (Exercise 2.1) ------------------------------------
     def _welded_triangles(self) -> np.ndarray:
         """Triangles on positions welded by value (attribute seams are not holes)."""
-        p = np.round(self.positions.astype(np.float64), 6)
-        _, inverse = np.unique(p, axis=0, return_inverse=True)
-        t = inverse.reshape(-1)[self.triangles()]
+        from .weld import weld
+        inverse, _ = weld(self.positions)
+        t = inverse[self.triangles().astype(np.int64)]
         return t[(t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2])]
 
     def edge_report(self) -> dict:
         """Winding consistency and closedness, computed on welded positions."""
+        key = "edge_report"
+        if key in self._cache:
+            return dict(self._cache[key])
         t = self._welded_triangles()
         if len(t) == 0:
             return {"consistent": True, "closed": False, "boundary_edges": 0, "nonmanifold_edges": 0,
                     "inconsistent_edges": 0}
-        directed = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
-        und = np.sort(directed, axis=1)
-        _, und_counts = np.unique(und, axis=0, return_counts=True)
-        _, dir_counts = np.unique(directed, axis=0, return_counts=True)
+        n = int(t.max()) + 1
+        a, b = t.reshape(-1), t[:, [1, 2, 0]].reshape(-1)
+        _, und_counts = np.unique(np.minimum(a, b) * n + np.maximum(a, b), return_counts=True)
+        _, dir_counts = np.unique(a * n + b, return_counts=True)
         # Two faces that share an edge are consistently wound iff they traverse it in opposite directions.
         inconsistent = int(np.sum(dir_counts > 1))
-        return {
+        report = {
             "consistent": inconsistent == 0,
             "closed": bool(np.all(und_counts == 2)),
             "boundary_edges": int(np.sum(und_counts == 1)),
             "nonmanifold_edges": int(np.sum(und_counts > 2)),
             "inconsistent_edges": inconsistent,
         }
+        self._cache[key] = report
+        return dict(report)
 
     def is_winding_consistent(self) -> bool:
         return self.edge_report()["consistent"]

@@ -12,12 +12,12 @@ the lowest index of the vertices it merges.
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .mesh import Mesh
+from .weld import weld
 
 
 @dataclass
@@ -34,13 +34,39 @@ class Topology:
     flat: list[int] = field(default_factory=list)  # in a piece with no inside (a flat sheet): no answer
 
 
+def components(n: int, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Connected components of a graph on ``n`` nodes with edges (u, v): each node's label, its component's lowest node.
+
+    Vectorised union-find: every round hooks each root onto the lowest root it is joined to,
+    then pointer jumping flattens the trees; a handful of rounds for a mesh.
+    """
+    parent = np.arange(n, dtype=np.int64)
+    u = np.asarray(u, dtype=np.int64)
+    v = np.asarray(v, dtype=np.int64)
+    while len(u):
+        pu, pv = parent[u], parent[v]
+        ne = pu != pv
+        if not ne.any():
+            break
+        u, v, pu, pv = u[ne], v[ne], pu[ne], pv[ne]
+        np.minimum.at(parent, np.maximum(pu, pv), np.minimum(pu, pv))
+        while True:
+            pp = parent[parent]
+            if np.array_equal(pp, parent):
+                break
+            parent = pp
+    return parent
+
+
 def _welded(mesh: Mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(welded triangles, their indices in mesh.triangles(), welded vertex → lowest original index)."""
-    p = np.round(mesh.positions.astype(np.float64), 6)
-    _, first, inverse = np.unique(p, axis=0, return_index=True, return_inverse=True)
-    inverse = inverse.reshape(-1)
-    lowest = np.full(len(first), np.iinfo(np.int64).max, dtype=np.int64)
-    np.minimum.at(lowest, inverse, np.arange(len(inverse)))
+    inverse, lowest = weld(mesh.positions)
+    source = mesh._cache.get("position_index")  # a mesh file's own vertex numbers (OBJ v lines)
+    if source is not None and len(source) == mesh.vertex_count:
+        # name a weld by the lowest file number among the vertices it merges
+        best = np.full(len(lowest), np.iinfo(np.int64).max, dtype=np.int64)
+        np.minimum.at(best, inverse, np.asarray(source, dtype=np.int64))
+        lowest = best
     t = inverse[mesh.triangles().astype(np.int64)] if mesh.triangle_count else np.zeros((0, 3), np.int64)
     keep = np.nonzero((t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2]))[0]
     return t[keep], keep, lowest
@@ -78,77 +104,67 @@ def describe(mesh: Mesh) -> Topology:
     top = Topology()
     if len(t) == 0:
         return top
-    directed: dict[tuple[int, int], list[int]] = {}
-    for i, (a, b, c) in enumerate(t.tolist()):
-        for e in ((a, b), (b, c), (c, a)):
-            directed.setdefault(e, []).append(i)
-    undirected: dict[tuple[int, int], list[tuple[int, int]]] = {}
-    for (a, b), faces in directed.items():
-        key = (a, b) if a < b else (b, a)
-        undirected.setdefault(key, []).extend((f, +1 if (a, b) == key else -1) for f in faces)
-    name = lambda e: tuple(sorted((int(lowest[e[0]]), int(lowest[e[1]]))))  # noqa: E731
-    for key, uses in undirected.items():
-        if len(uses) == 1:
-            top.boundary_edges.append(name(key))
-        elif len(uses) > 2:
-            top.nonmanifold_edges.append(name(key))
-        elif uses[0][1] == uses[1][1]:
-            top.inconsistent_edges.append(name(key))
-    for lst in (top.boundary_edges, top.inconsistent_edges, top.nonmanifold_edges):
-        lst.sort()
+    nt = len(t)
+    n = int(t.max()) + 1
+    a = t.reshape(-1)
+    b = t[:, [1, 2, 0]].reshape(-1)
+    face = np.repeat(np.arange(nt), 3)
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    forward = a < b  # the face traverses the edge from its lower vertex
+    key = lo * n + hi
+    order = np.argsort(key, kind="stable")
+    ks = key[order]
+    start = np.flatnonzero(np.r_[True, ks[1:] != ks[:-1]])
+    count = np.diff(np.r_[start, len(ks)])
+    first = order[start]
+    fwd = forward[order]
+    names = np.sort(np.stack([lowest[lo[first]], lowest[hi[first]]], axis=1), axis=1)
+
+    def named(mask: np.ndarray) -> list[tuple[int, int]]:
+        rows = names[mask]
+        rows = rows[np.lexsort((rows[:, 1], rows[:, 0]))]
+        return [(int(x), int(y)) for x, y in rows.tolist()]
+
+    two = count == 2
+    second = np.minimum(start + 1, len(ks) - 1)
+    same_way = two & (fwd[start] == fwd[second])
+    top.boundary_edges = named(count == 1)
+    top.nonmanifold_edges = named(count > 2)
+    top.inconsistent_edges = named(same_way)
     top.boundary_loops = _loops(top.boundary_edges)
 
     # Two triangles sharing an edge (and only they) are wound alike iff they traverse it in
-    # opposite directions: colour each connected piece with "as its first triangle" (0) or "against" (1).
-    nbrs: list[list[tuple[int, bool]]] = [[] for _ in range(len(t))]
-    for uses in undirected.values():
-        if len(uses) == 2 and uses[0][0] != uses[1][0]:
-            (f, s), (g, r) = uses
-            nbrs[f].append((g, s == r))
-            nbrs[g].append((f, s == r))
-    side = np.full(len(t), -1)
-    piece = np.full(len(t), -1)
-    pieces = 0
-    for seed in range(len(t)):
-        if side[seed] >= 0:
-            continue
-        side[seed], piece[seed] = 0, pieces
-        queue = deque([seed])
-        while queue:
-            f = queue.popleft()
-            for g, flipped in nbrs[f]:
-                if side[g] < 0:
-                    side[g], piece[g] = side[f] ^ int(flipped), pieces
-                    queue.append(g)
-        pieces += 1
+    # opposite directions. Each triangle is two nodes, "as its piece's first triangle" (2f) and
+    # "against" (2f + 1); a shared edge joins same sides (alike) or opposite sides (flipped).
+    f = face[order[start[two]]]
+    g = face[order[start[two] + 1]]
+    flip = same_way[two].astype(np.int64)
+    diff = f != g
+    f, g, flip = f[diff], g[diff], flip[diff]
+    piece_of = components(nt, f, g)  # each piece is named by its lowest triangle
+    sides = components(2 * nt, np.r_[2 * f, 2 * f + 1], np.r_[2 * g + flip, 2 * g + 1 - flip])
+    side = (sides[2 * np.arange(nt)] != sides[2 * piece_of]).astype(np.int64)
+    _, piece = np.unique(piece_of, return_inverse=True)
+    pieces = int(piece.max()) + 1
 
     # Which way each group turns, seen from outside: the sign of its signed volume about the
     # middle of the mesh's bounds (Σ p0·(p1×p2)/6), positive when its normals point outwards.
     p = np.round(mesh.positions.astype(np.float64), 6)
-    _, first = np.unique(p, axis=0, return_index=True)
-    w = p[first]
-    w = w - (w.min(axis=0) + w.max(axis=0)) / 2
-    vol = np.einsum("ij,ij->i", w[t[:, 0]], np.cross(w[t[:, 1]], w[t[:, 2]])) / 6
+    w = p - (p.min(axis=0) + p.max(axis=0)) / 2
+    tri = mesh.triangles().astype(np.int64)[kept]
+    vol = np.einsum("ij,ij->i", w[tri[:, 0]], np.cross(w[tri[:, 1]], w[tri[:, 2]])) / 6
     size = float(np.max(w.max(axis=0) - w.min(axis=0))) or 1.0
-    for k in range(pieces):
-        in_piece = piece == k
-        a = np.nonzero(in_piece & (side == 0))[0]
-        b = np.nonzero(in_piece & (side == 1))[0]
-        if len(b) > len(a) or (len(b) == len(a) and vol[b].sum() > vol[a].sum()):
-            a, b = b, a
-        top.against += [int(kept[i]) for i in b]
-        for group in (a, b):
-            if len(group) == 0:
-                continue
-            total = vol[group].sum()
-            if abs(total) <= 1e-9 * size ** 3:
-                top.flat += [int(kept[i]) for i in group]
-            elif total > 0:
-                top.ccw_outside += [int(kept[i]) for i in group]
-            else:
-                top.cw_outside += [int(kept[i]) for i in group]
-    for lst in (top.against, top.ccw_outside, top.cw_outside, top.flat):
-        lst.sort()
+    group = piece * 2 + side
+    n_in = np.bincount(group, minlength=2 * pieces).reshape(pieces, 2)
+    v_in = np.bincount(group, weights=vol, minlength=2 * pieces).reshape(pieces, 2)
+    swap = (n_in[:, 1] > n_in[:, 0]) | ((n_in[:, 1] == n_in[:, 0]) & (v_in[:, 1] > v_in[:, 0]))
+    minority = np.where(swap, 0, 1)
+    top.against = sorted(kept[side == minority[piece]].tolist())
+    total = v_in[piece, side]
+    flat = np.abs(total) <= 1e-9 * size ** 3
+    top.flat = sorted(kept[flat].tolist())
+    top.ccw_outside = sorted(kept[~flat & (total > 0)].tolist())
+    top.cw_outside = sorted(kept[~flat & (total <= 0)].tolist())
     return top
 
 

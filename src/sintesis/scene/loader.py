@@ -16,7 +16,7 @@ from pydantic import ValidationError
 
 from ..errors import SceneError, SintesisError
 from ..limits import limit
-from ..geometry.io import load_mesh
+from ..geometry.io import load_mesh_file
 from ..geometry.mesh import Mesh
 from ..geometry.primitives import PRIMITIVES, make_primitive
 from .camera import Camera
@@ -360,7 +360,7 @@ class _Builder:
                     self.files.append(path)
         self.where = ""
 
-    def material(self, o: ObjectSection) -> Material:
+    def material(self, o: ObjectSection, file_material: Material | None = None) -> Material:
         ref = o.material
         section: MaterialSection | None = None
         if isinstance(ref, str):
@@ -376,6 +376,8 @@ class _Builder:
         elif isinstance(ref, MaterialSection):
             section = ref
             base = Material.named(ref.base) if ref.base else Material(color=tuple(o.color), shading="phong")
+        elif file_material is not None:  # the mesh file's own material (scene/mesh_file_nodes.py)
+            base = file_material
         else:
             base = Material(color=tuple(o.color), shading="unlit")
         changes: dict[str, Any] = {}
@@ -392,7 +394,7 @@ class _Builder:
             changes["shading"] = o.shading
         if o.alpha is not None and not isinstance(o.alpha, str):  # an expression goes to animate.alpha below
             changes["alpha"] = o.alpha
-        changes.update(blend=o.blend, double_sided=o.double_sided, vertex_colors=o.vertex_colors)
+        changes.update(blend=o.blend, double_sided=o.double_sided or base.double_sided, vertex_colors=o.vertex_colors)
         if o.wireframe is not False:
             changes["wireframe"] = (0.0, 0.0, 0.0) if o.wireframe is True else tuple(o.wireframe)
         if o.texture is not None:
@@ -447,13 +449,13 @@ class _Builder:
             if spec in PRIMITIVES or "." not in spec and "/" not in spec:
                 m = make_primitive(spec)
             else:
-                m = load_mesh(self.resolve(spec))
+                m = self.mesh_file(key, spec)
         elif isinstance(spec, dict):
             spec = dict(spec)
             if "primitive" in spec:
                 m = make_primitive(spec.pop("primitive"), **spec)
             elif "file" in spec:
-                m = load_mesh(self.resolve(spec["file"]))
+                m = self.mesh_file(key, spec["file"])
             elif "patch" in spec:
                 from ..curves import surfaces  # chapter 11
                 m = surfaces.from_spec(spec)
@@ -466,6 +468,12 @@ class _Builder:
         self.meshes[key] = m
         return m
 
+    def mesh_file(self, key: str, ref: str) -> Mesh | None:
+        """A mesh file read whole (kept as ``("file", key)``); its mesh when it is one part, else None."""
+        from ..geometry.meshfile import warn
+        mf = self.meshes[("file", key)] = load_mesh_file(self.resolve(ref), warn=lambda m: warn(f"{self.path}: {m}"))
+        return mf.parts[0].mesh if mf.single else None
+
     def node(self, o: ObjectSection, where: str) -> Node:
         self.count += 1
         if self.count > limit("OBJECTS"):
@@ -474,17 +482,13 @@ class _Builder:
             raise SceneError(f"{self.path}: {where[:60]}…: children nested deeper than {limit('DEPTH')}")
         self.where = f"{where}: "
         mesh = self.mesh(o.mesh)
-        material = self.material(o)
-        if mesh is not None and mesh.is_surface:
-            if o.normals == "flat" or (material.shading == "flat"):
-                # Scene.collect gives every flat material face normals (Mesh.flat_shaded); made here
-                # already so that tangents for bump mapping are made on them.
-                mesh = mesh.flat_shaded()
-            elif o.normals == "smooth" or (o.normals == "auto" and not mesh.has("normal")):
-                mesh = self._cached(("smooth", id(mesh)), lambda: mesh.with_smooth_normals())
-            if any(OBJECT_SECTIONS[k].needs_tangents for k in material.features if k in OBJECT_SECTIONS) and not mesh.has("tangent"):
-                base = mesh  # bump mapping (section 8.4) needs tangents from the texture coordinates
-                mesh = self._cached(("tangents", id(base)), lambda: self._technique(lambda m, _r: m.with_tangents(), base))
+        mf = self.meshes.get(("file", repr(o.mesh))) if o.mesh is not None else None
+        file_mat = None
+        if mf is not None and mf.single and o.material is None:
+            from .mesh_file_nodes import file_material  # the file's own material (and textures)
+            file_mat = file_material(self, mf.parts[0].material)
+        material = self.material(o, file_mat)
+        mesh = self._surface(mesh, material, o)
         program = None
         if o.program is not None:
             program = self.object_program(o.program)
@@ -493,8 +497,34 @@ class _Builder:
         ops = [(k, v) for op in o.transform for k, v in op.items()]
         children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)]
         self.where = f"{where}: "
+        if mf is not None and not mf.single:  # a file of several parts: child nodes named as in the file
+            from .mesh_file_nodes import part_nodes
+
+            def prepare(part_mesh: Mesh, fm: Material | None):
+                # the scene's material overrides the file's; the object's keys apply on top of either
+                mat = material if o.material is not None else self.material(o, fm)
+                return self._surface(part_mesh, mat, o), mat
+            children = part_nodes(self, o, mf, prepare, program) + children
         return Node(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
                     visible=o.visible, pickable=o.pickable, program=program)
+
+    def _surface(self, mesh: Mesh | None, material: Material, o: ObjectSection) -> Mesh | None:
+        """The mesh as drawn: flat or smooth normals as the object asks, tangents for bump mapping."""
+        if mesh is not None and mesh.is_surface:
+            if o.normals == "flat" or (material.shading == "flat"):
+                # Scene.collect gives every flat material face normals (Mesh.flat_shaded); made here
+                # already so that tangents for bump mapping are made on them.
+                mesh = mesh.flat_shaded()
+            elif o.normals == "smooth":
+                # welded positions, creases sharper than crease_angle kept (geometry.weld)
+                mesh = self._cached(("smooth", id(mesh), o.crease_angle),
+                                    lambda: mesh.with_smooth_normals(crease_angle=o.crease_angle))
+            elif o.normals == "auto" and not mesh.has("normal"):
+                mesh = self._cached(("smooth", id(mesh)), lambda: mesh.with_smooth_normals())
+            if any(OBJECT_SECTIONS[k].needs_tangents for k in material.features if k in OBJECT_SECTIONS) and not mesh.has("tangent"):
+                base = mesh  # bump mapping (section 8.4) needs tangents from the texture coordinates
+                mesh = self._cached(("tangents", id(base)), lambda: self._technique(lambda m, _r: m.with_tangents(), base))
+        return mesh
 
     def _technique(self, load, value):
         """Run a section's converter or check; its errors become one line naming the file and the key."""

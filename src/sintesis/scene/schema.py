@@ -140,6 +140,7 @@ class _ObjectBase(_Strict):
     double_sided: bool = False
     vertex_colors: bool = True
     normals: Literal["auto", "smooth", "flat", "file"] = "auto"
+    crease_angle: float = Field(60.0, ge=0, le=180)  # normals = "smooth": edges sharper than this stay sharp
     wireframe: Union[bool, Color] = False
     texture: Union[str, TextureSection, list[Union[str, TextureSection]], None] = None
     texcoords: Optional[Literal["mesh", "planar", "spherical", "cylindrical"]] = None
