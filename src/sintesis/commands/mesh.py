@@ -1,4 +1,4 @@
-"""``sintesis mesh info FILE``: counts, winding consistency, closedness, bounds."""
+"""``sintesis mesh info FILE``: counts, winding consistency, closedness, bounds, the file's parts, materials and textures."""
 
 from __future__ import annotations
 
@@ -15,15 +15,18 @@ def add_parser(sub) -> None:
 
 
 def run(args) -> int:
-    from ..geometry import load_mesh, make_primitive, stripify
+    from ..geometry import make_primitive
+    from ..geometry.io import load_mesh_file
     from ..geometry.primitives import is_primitive
     name = str(args.file)
     # As a scene's ``mesh = "…"``: a built-in name (the teapot too), else a file; a bare word that is
     # neither (no suffix, no folder, no such file) is a misspelt name, and the error lists the names.
+    mf = None
     if is_primitive(name) or not (args.file.exists() or "." in name or "/" in name):
         mesh = make_primitive(name)
     else:
-        mesh = load_mesh(args.file)
+        mf = load_mesh_file(args.file)
+        mesh = mf.merged()
     rep = mesh.edge_report()
     lo, hi = mesh.bounds()
     print(f"file            {args.file}")
@@ -44,6 +47,8 @@ def run(args) -> int:
         if label == "border":
             print(f"{label:<16}{text}")
     print(f"bounds          [{lo[0]:.4g}, {lo[1]:.4g}, {lo[2]:.4g}] – [{hi[0]:.4g}, {hi[1]:.4g}, {hi[2]:.4g}]")
+    if mf is not None:
+        _file_lines(mf)
     if args.strips:
         # Exercise 2.2: how many strips, whether fewer are impossible, and (for a small mesh) the strips.
         from ..geometry.strips import find_strips
@@ -54,3 +59,29 @@ def run(args) -> int:
             for k, s in enumerate(found.strips, 1):
                 print(f"{'':16}{k}: {' '.join(str(v + 1) for v in s)}")
     return 0
+
+
+def _file_lines(mf) -> None:
+    """What the file brings besides its triangles: parts (glTF nodes, OBJ groups), materials, textures."""
+    parts = [(p, m) for p, m in mf.walk()]
+    if len(parts) > 1:
+        names = [p.name + ("" if p.mesh is None else f" ({p.mesh.triangle_count} triangles)") for p, _ in parts]
+        shown = ", ".join(names[:8]) + (f", … ({len(names)} in all)" if len(names) > 8 else "")
+        print(f"{'parts':<16}{len(parts)}: {shown}")
+    mats = mf.materials()
+    print(f"{'materials':<16}{len(mats) or 'none'}")
+    for m in mats:
+        print(f"{'':16}{m.describe()}")
+    textures = []
+    for m in mats:
+        for label, path, image in (("texture", m.texture, m.texture_image), ("normal map", m.normal_map, m.normal_image)):
+            if image is not None:
+                textures.append(f"{m.name or '(unnamed)'} {label}: embedded, {image.shape[1]}×{image.shape[0]}")
+            elif path is not None:
+                found = "found" if path.is_file() else "MISSING"
+                textures.append(f"{m.name or '(unnamed)'} {label}: {path.name} ({found})")
+    print(f"{'textures':<16}{len(textures) or 'none'}")
+    for t in textures:
+        print(f"{'':16}{t}")
+    for wmsg in mf.warnings:
+        print(f"{'warning':<16}{wmsg}")

@@ -277,10 +277,13 @@ def _ply_strips(p: Path) -> Mesh:
         vert = elements["vertex"]["data"]
         pos = np.stack([np.asarray(vert[k], dtype=np.float64).reshape(-1) for k in ("x", "y", "z")], axis=1)
         raw = elements["tristrips"]["data"]
-        raw = raw[next(iter(raw.dtype.names))] if getattr(getattr(raw, "dtype", None), "names", None) else \
-            raw.get("vertex_indices", next(iter(raw.values()))) if isinstance(raw, dict) else raw
+        if isinstance(raw, dict):
+            raw = raw.get("vertex_indices", next(iter(raw.values())))
+        while getattr(getattr(raw, "dtype", None), "names", None):  # (count, indices) records: the indices
+            raw = raw[raw.dtype.names[-1]]
+        raw = np.asarray(raw)
         idx = np.concatenate([np.asarray(r, dtype=np.int64).reshape(-1) for r in raw]) if raw.dtype == object \
-            else np.asarray(raw, dtype=np.int64).reshape(-1)
+            else raw.astype(np.int64).reshape(-1)
     except Exception as exc:
         raise MeshError(f"{p}: the faces are triangle strips, which could not be read ({_first_line(exc)})") from None
     _check_faces(p, max(len(idx) - 2, 0))

@@ -136,9 +136,12 @@ class Mesh:
         t = self.triangles()
         if crease_angle is not None:
             from .weld import smooth_normals
-            normals, _ = smooth_normals(self.positions, t, crease_angle)
+            normals, welded = smooth_normals(self.positions, t, crease_angle)
             corner = t.reshape(-1).astype(np.int64)
-            rows = np.concatenate([corner[:, None].astype(np.float64), np.round(normals, 6)], axis=1)
+            # one vertex per distinct (welded position, normal, other attributes) at the corners
+            others = [np.round(v[corner].astype(np.float64), 6) for k, v in self.attributes.items()
+                      if k not in ("position", "normal")]
+            rows = np.concatenate([welded[:, None].astype(np.float64), np.round(normals, 6), *others], axis=1)
             _, first, inverse = np.unique(rows, axis=0, return_index=True, return_inverse=True)
             attrs = {k: v[corner[first]] for k, v in self.attributes.items() if k != "normal"}
             attrs["normal"] = normals[first]
