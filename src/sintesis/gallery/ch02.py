@@ -260,3 +260,22 @@ def figure_2_1() -> np.ndarray:
     q = render(quads, 192, 192, samples=4)
     t = render(tris, 192, 192, samples=4)
     return tile([q, t], [f"{sides * segments} quadrilaterals", f"{ball.triangle_count} triangles"])
+
+
+@entry("mesh-file-textured", "A mesh file with its own material and texture: the teapot as an OBJ with its .mtl "
+       "and .png, each face corner its own v/vt/vn (right); one texture coordinate per position smears the seams "
+       "(left)", spec=("C2.4", "C6.3"), chapter=2, source="Section 2.2, Chapter 6")
+def mesh_file_textured() -> np.ndarray:
+    import trimesh
+    from ..geometry import Mesh
+    from ..scene import load_scene
+    from . import scene_path
+    right = render_file("mesh_file_teapot.toml", (240, 180))
+    # The same file as a reader that keeps one vertex per "v" line sees it (what sintesis did before).
+    scene = load_scene(scene_path("mesh_file_teapot.toml"))
+    node = scene.nodes[0]
+    tm = trimesh.load(scene_path("meshes/teapot_textured.obj"), process=False, maintain_order=True)
+    node.mesh = Mesh({"position": tm.vertices, "texcoord": tm.visual.uv}, np.asarray(tm.faces).reshape(-1),
+                     name="teapot").with_smooth_normals()
+    left = render(scene, 240, 180)
+    return tile([left, right], ["one vt per position", "v/vt/vn corners, the file's material"])
