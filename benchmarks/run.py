@@ -1,8 +1,8 @@
 """``make bench``: every benchmark in one run on one machine, one table, written to ``benchmarks/RESULTS.md``.
 
 W1–W5 come from ``bench_render.py`` (sintesis, the raw-moderngl floor, pyrender,
-PyVista/VTK, each in its own process); W6 from ``bench_particles.py`` and W7 from
-``bench_image.py`` when those exist; then a profile of W2 through sintesis (where
+PyVista/VTK, each in its own process); W6 from ``bench_particles.py``, W7 from
+``bench_image.py`` when those exist, MESH from ``bench_mesh.py`` (big meshes against trimesh); then a profile of W2 through sintesis (where
 its time per object goes). First frames go to ``benchmarks/out/`` with one
 side-by-side picture per workload, so a person can see that every contender
 drew the same thing.
@@ -32,7 +32,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import bench_render as br  # noqa: E402
 
-ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7"]
+ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7", "MESH"]
 PACKAGES = ["numpy", "moderngl", "glcontext", "pyrender", "PyOpenGL", "trimesh", "pyvista", "vtk", "scipy",
             "opencv-python-headless", "pyinstrument"]
 
@@ -312,6 +312,11 @@ def main(argv: list[str] | None = None) -> int:
                                        ["--size", "256"] if args.quick else [],
                                        "convolution 5×5, 15×15 and a 3-effect chain, "
                                        + ("256×256 (quick)" if args.quick else "4096×4096 RGBA"))
+        if "MESH" in only:
+            sections += module_section("MESH: big meshes against trimesh", "bench_mesh",
+                                       ["--reps", "1"] if args.quick else [],
+                                       "`sintesis mesh info` and the first render of the Stanford bunny, each a whole "
+                                       "process, against `trimesh.load` of the same file alone; goal ≤ 1.5×")
         if not args.no_profile and not args.quick and "W2" in only:
             sections += profile_section(data, args.out, frames=10)
     gl = next((r for r in results if r.get("contender") == "floor" and "gl_renderer" in r), {})

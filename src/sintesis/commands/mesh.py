@@ -69,6 +69,8 @@ def _file_lines(mf) -> None:
         shown = ", ".join(names[:8]) + (f", … ({len(names)} in all)" if len(names) > 8 else "")
         print(f"{'parts':<16}{len(parts)}: {shown}")
     mats = mf.materials()
+    if not mats and not mf.warnings:
+        return  # a file without materials (STL, a plain OBJ): nothing more to say
     print(f"{'materials':<16}{len(mats) or 'none'}")
     for m in mats:
         print(f"{'':16}{m.describe()}")

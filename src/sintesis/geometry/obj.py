@@ -122,47 +122,39 @@ def read_obj(path: Path) -> ObjData:
     if nfaces > limit("MESH_FACES"):
         raise MeshError(f"{path}: {nfaces} faces is over the mesh face limit of {limit('MESH_FACES')} "
                         f"(SINTESIS_MAX_MESH_FACES)")
-    v, vt, vn, faces = [], [], [], []
-    # Per face line: the number of v, vt, vn lines before it (for negative indices), its group and material.
-    face_marks: list[tuple[int, int, int, int]] = []  # (first face, nv, nvt, nvn) at every change of counts
+    lines = data.split(b"\n")
+    a = np.frombuffer(data, dtype=np.uint8)
+    starts = np.r_[0, np.flatnonzero(a == 10) + 1]
+    padded = np.r_[a, np.zeros(2, np.uint8)]
+    c0, c1 = padded[starts], padded[starts + 1]
+    blank = (c1 == 32) | (c1 == 9)
+    is_v = (c0 == 118) & blank
+    is_vt = (c0 == 118) & (c1 == 116)
+    is_vn = (c0 == 118) & (c1 == 110)
+    is_f = (c0 == 102) & blank
+    v = [lines[i][2:] for i in np.flatnonzero(is_v).tolist()]
+    vt = [lines[i][3:] for i in np.flatnonzero(is_vt).tolist()]
+    vn = [lines[i][3:] for i in np.flatnonzero(is_vn).tolist()]
+    face_lines = np.flatnonzero(is_f)
+    faces = [lines[i][2:] for i in face_lines.tolist()]
+    faces_before = np.cumsum(is_f) - is_f  # face lines before each line
+    # o, g, usemtl, mtllib: few lines, read one by one
     groups: list[tuple[int, str, str | None]] = []  # (first face, name, material) at every change
     mtllibs: list[str] = []
     name, material = "", None
-    last_counts = None
-    negative = False
-    for raw in data.split(b"\n"):
-        if not raw:
-            continue
-        c = raw[0]
-        if c == 118:  # v
-            k = raw[1:2]
-            if k in (b" ", b"\t"):
-                v.append(raw[2:])
-            elif k == b"t":
-                vt.append(raw[3:])
-            elif k == b"n":
-                vn.append(raw[3:])
-        elif c == 102 and raw[1:2] in (b" ", b"\t"):  # f
-            body = raw[2:]
-            if b"-" in body:
-                negative = True
-            counts = (len(v), len(vt), len(vn))
-            if counts != last_counts:
-                face_marks.append((len(faces), *counts))
-                last_counts = counts
-            faces.append(body)
-        elif c in (111, 103, 117, 109):  # o, g, usemtl, mtllib
-            words = raw.split(None, 1)
-            key = words[0]
-            arg = words[1].decode("utf-8", "replace").strip() if len(words) > 1 else ""
-            if key in (b"o", b"g"):
-                name = arg
-                groups.append((len(faces), name, material))
-            elif key == b"usemtl":
-                material = arg or None
-                groups.append((len(faces), name, material))
-            elif key == b"mtllib" and arg:
-                mtllibs.append(arg)
+    for i in np.flatnonzero((c0 == 111) | (c0 == 103) | (c0 == 117) | (c0 == 109)).tolist():
+        words = lines[i].split(None, 1)
+        key = words[0] if words else b""
+        arg = words[1].decode("utf-8", "replace").strip() if len(words) > 1 else ""
+        if key in (b"o", b"g"):
+            name = arg
+            groups.append((int(faces_before[i]), name, material))
+        elif key == b"usemtl":
+            material = arg or None
+            groups.append((int(faces_before[i]), name, material))
+        elif key == b"mtllib" and arg:
+            mtllibs.append(arg)
+    negative = any(b"-" in f for f in faces)
     if not faces:
         raise MeshError(f"{path}: the file has no faces (no 'f' lines)")
     pos = _floats(v, path, "v")
@@ -174,10 +166,9 @@ def read_obj(path: Path) -> ObjData:
     nor = _floats(vn, path, "vn")[:, :3] if vn else None
     table, per_face = _faces(faces, path)
     if negative:
-        # count of each kind before each corner's face
-        marks = np.array(face_marks, dtype=np.int64)
-        face_counts = np.repeat(marks[:, 1:], np.diff(np.append(marks[:, 0], len(faces))), axis=0)
-        corner_counts = np.repeat(face_counts, per_face, axis=0)
+        # the v, vt, vn lines read before each corner's face
+        before = np.stack([np.cumsum(k)[face_lines] for k in (is_v, is_vt, is_vn)], axis=1)
+        corner_counts = np.repeat(before, per_face, axis=0)
         neg = table < 0
         table[neg] = corner_counts[neg] + table[neg] + 1
     table -= 1  # from 1-based; absent (0) becomes -1
