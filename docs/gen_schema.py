@@ -71,7 +71,8 @@ DESCRIPTIONS = {
     "MaterialSection.alpha": "opacity for transparency (section 7.1)",
     "MaterialSection.shading": "unlit, flat, Gouraud (Listing 5.2) or Phong (Listing 5.3)",
     "ObjectSection.name": "a label; `--set`, picking and animation tracks refer to it",
-    "ObjectSection.mesh": "a primitive (`cube`, `sphere`, … `teapot`), a mesh file relative to the scene, "
+    "ObjectSection.mesh": "a primitive (`cube`, `sphere`, … `teapot`), a mesh file relative to the scene "
+                          "(with its materials, textures and parts: see [Mesh files](#mesh-files)), "
                           "or a table `{ primitive = \"torus\", … }`",
     "ObjectSection.color": "colour of an unlit object (and default kd)",
     "ObjectSection.material": "a Table 5.1 name, a `[materials]` name, or a table",
@@ -79,7 +80,10 @@ DESCRIPTIONS = {
     "ObjectSection.blend": "`alpha` (eq 7.1) or `additive` (eq 7.2) for transparent objects",
     "ObjectSection.double_sided": "draw back faces too (no culling)",
     "ObjectSection.vertex_colors": "use the mesh's per-vertex colours when it has them (Exercise 2.3)",
-    "ObjectSection.normals": "where normals come from: the file, smooth, flat, or `auto`",
+    "ObjectSection.normals": "where normals come from: the file, smooth (positions welded, creases above "
+                             "`crease_angle` kept), flat, or `auto` (the file's, else smooth over shared vertices)",
+    "ObjectSection.crease_angle": "with `normals = \"smooth\"`: edges between faces more than this many degrees "
+                                  "apart stay sharp (see [Mesh files](#mesh-files))",
     "ObjectSection.wireframe": "draw the edges over the fill (figure 2.2), optionally in a colour",
     "ObjectSection.texture": "image file(s) relative to the scene, or tables with sampler settings (chapter 6)",
     "ObjectSection.texcoords": "texture coordinates from the mesh or generated from the position (figure 6.3)",
@@ -96,6 +100,45 @@ DESCRIPTIONS = {
     "TextureSection.scale": "texture coordinates multiplied by [s, t] (repeats)",
     "TextureSection.mode": "how the texel combines with the lit colour",
 }
+
+
+# What a ``mesh = "file"`` brings with it (sintesis.geometry.io, sintesis.scene.mesh_file_nodes).
+MESH_FILES = [
+    "", "## Mesh files { #mesh-files }", "",
+    "`mesh = \"model.obj\"` (or `{ file = \"…\" }`) reads OBJ (with its `.mtl`), glTF/GLB, STL, PLY, OFF and the "
+    "other formats trimesh reads, relative to the scene file. The file brings:", "",
+    "- **Vertices as the file's corners.** An OBJ face corner `v/vt/vn` is one vertex per distinct triple: a "
+    "position used with two texture coordinates (a seam) or two normals (a crease, per-face `vn`) is two "
+    "vertices. Negative (relative) indices are read; polygons become triangle fans. A PLY stored as triangle "
+    "strips (`element tristrips`) is converted to triangles.",
+    "- **Its materials,** used when the object gives no `material`: an OBJ's `.mtl` as written (`Kd` → kd and "
+    "colour, `Ka` → ka, `Ks` → ks, `Ns` → shininess, `d` (or 1 − `Tr`) → alpha), a glTF material mapped to the "
+    "Phong model by this rule: kd = base·(1 − metallic), ks = 0.04·(1 − metallic) + base·metallic, "
+    "shininess = 2/α² − 2 with α = roughness² (clamped to 1…1000), ka = 0.2·base; `alphaMode = \"BLEND\"` "
+    "gives alpha = the base colour's alpha (`MASK` is drawn opaque), `doubleSided` draws back faces. "
+    "Shading is Phong. The object's own `material` (and `texture`) override the file's; `shading`, `alpha`, "
+    "`double_sided` and the technique keys apply on top of either.",
+    "- **Its textures:** `map_Kd` / `baseColorTexture` modulate the lit colour (as `texture =` does); `map_Bump`, "
+    "`bump`, `norm` / `normalTexture` become a normal map (`bump = { kind = \"normal_map\" }`, tangents made "
+    "from the texture coordinates). Files are resolved against the mesh file's folder and must lie inside "
+    "the scene's folder (`--allow-outside` lifts that); images embedded in a GLB are used as they are. A "
+    "missing `.mtl` or texture, or one outside the folder, is a one-line warning and the object is drawn "
+    "without it.",
+    "- **Its parts and hierarchy.** A glTF's nodes, or an OBJ's `o`/`g` groups and `usemtl` materials when "
+    "there are several, become child nodes of the object, named as in the file (a repeated name gets `.1`, "
+    "`.2`, …), with the file's node transforms; picking names the part (`car/body/wheel`: the object, then the file's node names). The object's "
+    "`transform` applies to all of them; a file of one part stays one node.",
+    "- **Normals:** `normals = \"auto\"` keeps the file's (`vn`, glTF `NORMAL`) and makes smooth ones over "
+    "shared vertices where it has none. `normals = \"smooth\"` first welds positions equal to 10⁻⁶ (in the "
+    "file's units), then averages, at each corner, the area-weighted normals of the faces around it that lie "
+    "within `crease_angle` degrees (default 60) of its own face: an STL becomes smooth and its sharp edges "
+    "stay sharp, as trimesh's `smooth_shaded` and Blender's auto-smooth do.",
+    "",
+    "Sizes are checked before the large reads: `SINTESIS_MAX_MESH_FILE_BYTES`, `SINTESIS_MAX_MESH_FACES` (from "
+    "the OBJ's `f` lines, the STL's and PLY's headers, the glTF's accessors) and `SINTESIS_MAX_MESH_VERTICES`. "
+    "A binary STL shorter than its header's triangle count says *truncated*. `sintesis mesh info FILE` lists "
+    "the parts, materials and textures (found or missing) a file brings.",
+]
 
 
 def _models():
@@ -404,6 +447,7 @@ def generate() -> str:
             "| Operation | Value |", "|---|---|"]
     for op in node.OPS:
         out.append(f"| `{op}` | {OP_SHAPES.get(op, '')} |")
+    out += MESH_FILES
     out += ["", "## Expressions { #expressions }", "",
             "Strings where a number is expected are evaluated by a restricted parser (no code runs): "
             "numbers, `+ - * / // % **`, comparisons, the names in `[params]` (dotted, e.g. `crane.turn`), "

@@ -136,6 +136,14 @@ def test_gltf_hierarchy_becomes_child_nodes_with_the_files_names_and_transforms(
     np.testing.assert_allclose(body.material.ks, (0.04,) * 3, atol=1e-6)
     assert body.material.shading == "phong"
     assert wheel.mesh.vertex_count == 42 and body.mesh.triangle_count == 12
+    # Drawn (and picked) as parts named by the object, then the file's nodes; the object's transform on top.
+    doc["objects"][0]["transform"] = [{"translate": [10, 0, 0]}]
+    items = {i.name: i for i in build_scene(doc, tmp_path / "scene.toml").collect(0.0)}
+    assert set(items) == {"car/body", "car/body/wheel"}
+    top = np.eye(4)
+    top[0, 3] = 10
+    np.testing.assert_allclose(items["car/body/wheel"].model, top @ ref, atol=1e-5)
+    np.testing.assert_allclose(items["car/body"].model, top, atol=1e-6)
 
 
 def test_smooth_normals_on_stl_weld_positions_and_keep_creases(tmp_path):
