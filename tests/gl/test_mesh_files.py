@@ -167,3 +167,27 @@ def test_smooth_normals_on_stl_weld_positions_and_keep_creases(tmp_path):
     fn = sharp.mesh.face_normals()
     tn = sharp.mesh.attributes["normal"][sharp.mesh.triangles()]
     assert np.allclose(tn, fn[:, None, :], atol=1e-5)
+
+
+def test_mtl_normal_map_becomes_a_bump_map_with_tangents(tmp_path):
+    w.textured_cube_obj(tmp_path)
+    flat = np.zeros((4, 4, 3), np.uint8)
+    flat[...] = (128, 128, 255)  # the "straight up" normal of a tangent-space normal map
+    w.write_png(tmp_path / "nrm.png", flat)
+    with open(tmp_path / "cube.mtl", "a") as f:
+        f.write("map_Bump -bm 1 nrm.png\n")
+    doc = {"objects": [{"mesh": "cube.obj"}]}
+    scene = build_scene(doc, tmp_path / "scene.toml")
+    node = scene.nodes[0]
+    bump = node.material.features["bump"]
+    assert bump.kind == "normal_map" and bump.texture.image.shape[:2] == (4, 4)
+    assert node.mesh.has("tangent")
+    assert (tmp_path / "cube.mtl").resolve() in scene.files and (tmp_path / "nrm.png").resolve() in scene.files
+    # a flat normal map changes nothing: the same pixels as without it
+    light = {"type": "directional", "direction": [-0.3, -0.2, -1], "La": [0, 0, 0], "Ld": [1, 1, 1], "Ls": [0, 0, 0]}
+    cam = ortho((0, 0, 3), (0, 1, 0))
+    with_map = render(tmp_path, {"mesh": "cube.obj"}, cam, [light])
+    (tmp_path / "cube.mtl").write_text((tmp_path / "cube.mtl").read_text().replace("map_Bump -bm 1 nrm.png\n", ""))
+    without = render(tmp_path, {"mesh": "cube.obj"}, cam, [light])
+    assert with_map.std() > 5
+    assert np.abs(with_map - without).max() <= 3

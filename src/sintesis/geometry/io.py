@@ -51,8 +51,9 @@ def load_mesh_file(path: str | Path, warn=None) -> MeshFile:
 
     ext = p.suffix.lower()
     whole = None
+    companions: list[Path] = []
     if ext == ".obj":
-        parts, whole = _obj_parts(p, note)
+        parts, whole = _obj_parts(p, note, companions)
     elif ext in (".gltf", ".glb"):
         parts = _gltf_parts(p, note)
     else:
@@ -67,7 +68,7 @@ def load_mesh_file(path: str | Path, warn=None) -> MeshFile:
     for part, _ in MeshFile(p, parts).walk():
         if part.mesh is not None:
             _check_vertices(p, part.mesh.vertex_count)
-    return MeshFile(p, parts, warnings, whole)
+    return MeshFile(p, parts, warnings, whole, companions)
 
 
 def _check_vertices(p: Path, n: int) -> None:
@@ -83,7 +84,7 @@ def _check_faces(p: Path, n: int) -> None:
 
 
 # --- OBJ ----------------------------------------------------------------------------------
-def _obj_parts(p: Path, note) -> tuple[list[MeshPart], Mesh]:
+def _obj_parts(p: Path, note, companions: list[Path]) -> tuple[list[MeshPart], Mesh]:
     from .mtl import read_mtl
     from .obj import read_obj
     d = read_obj(p)
@@ -94,6 +95,7 @@ def _obj_parts(p: Path, note) -> tuple[list[MeshPart], Mesh]:
             note(f"{p}: material library {lib!r} not found; the file's materials are not used")
             continue
         materials.update(read_mtl(mp))
+        companions.append(mp.resolve())
     attrs = {"position": d.positions}
     if d.texcoords is not None:
         attrs["texcoord"] = d.texcoords

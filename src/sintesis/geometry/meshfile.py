@@ -85,6 +85,7 @@ class MeshFile:
     parts: list[MeshPart]
     warnings: list[str] = field(default_factory=list)
     whole: Mesh | None = None  # the file's mesh as stored, vertices numbered as in the file (OBJ)
+    files: list[Path] = field(default_factory=list)  # companion files read (an OBJ's .mtl): what a watcher watches
 
     def walk(self):
         for p in self.parts:

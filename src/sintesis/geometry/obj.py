@@ -160,6 +160,8 @@ def read_obj(path: Path) -> ObjData:
     pos = _floats(v, path, "v")
     if pos.shape[1] < 3:
         raise MeshError(f"{path}: a 'v' line has fewer than 3 coordinates")
+    if pos.size and not (np.isfinite(pos).all() and np.abs(pos).max() <= np.finfo(np.float32).max):
+        raise MeshError(f"{path}: a 'v' coordinate is not a finite number within the float32 range")
     colors = pos[:, 3:6] if pos.shape[1] >= 6 else None
     pos = pos[:, :3]
     tex = _floats(vt, path, "vt")[:, :2] if vt else None
