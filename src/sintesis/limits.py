@@ -12,7 +12,7 @@ name                 default                      what it bounds
 RENDER_PIXELS        8192·8192 = 67,108,864       width × height of one rendered image
 IMAGE_PIXELS         16384·16384 = 268,435,456    pixels of an image file read
 MESH_VERTICES        20,000,000                   vertices of a mesh file
-MESH_FACES           10,000,000                   faces (polygons) of a mesh file, from its header or ``f`` lines
+MESH_FACES           5,000,000                    faces (polygons) of a mesh file, from its header or ``f`` lines
 MESH_FILE_BYTES      1 GiB                        size of a mesh file on disk
 PRIMITIVE_VERTICES   4,000,000                    vertices of a generated primitive or patch
 SCENE_BYTES          8 MiB                        size of a scene file
@@ -36,7 +36,7 @@ DEFAULTS = {
     "RENDER_PIXELS": 8192 * 8192,
     "IMAGE_PIXELS": 16384 * 16384,
     "MESH_VERTICES": 20_000_000,
-    "MESH_FACES": 10_000_000,
+    "MESH_FACES": 5_000_000,
     "MESH_FILE_BYTES": 1 << 30,
     "PRIMITIVE_VERTICES": 4_000_000,
     "SCENE_BYTES": 8 << 20,

@@ -164,3 +164,13 @@ def test_read_obj_rejects_out_of_range_indices(tmp_path):
     (tmp_path / "bad.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")
     with pytest.raises(MeshError, match="v number 7"):
         read_obj(tmp_path / "bad.obj")
+
+
+def test_crlf_comments_and_mixed_corner_forms(tmp_path):
+    (tmp_path / "m.obj").write_bytes(b"v 0 0 0\r\nv 1 0 0  # a comment\r\nv 0 1 0\r\nvt 0 0\r\nvt 1 0\r\nvt 0 1\r\n"
+                                     b"f 1/1 2/2 3/3\r\nf 1 2 3\r\nf\t-3/-3 -2/-2 -1/-1")
+    m = load_mesh(tmp_path / "m.obj")
+    # (v, vt) triples: the two textured faces share three vertices; the untextured face has its own three
+    assert m.vertex_count == 6 and m.triangle_count == 3
+    np.testing.assert_array_equal(m.triangles(), [[0, 1, 2], [3, 4, 5], [0, 1, 2]])
+    np.testing.assert_allclose(m.attributes["texcoord"][:3], [[0, 0], [1, 0], [0, 1]])

@@ -18,6 +18,7 @@ The face count is bounded (``SINTESIS_MAX_MESH_FACES``) from a count of the
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -51,60 +52,63 @@ class ObjData:
         return np.concatenate([p.triangles for p in self.parts]) if self.parts else np.zeros((0, 3), np.int64)
 
 
-def _floats(lines: list[bytes], path: Path, what: str) -> np.ndarray:
-    """The numbers after the keyword of ``what`` lines, as a (N, k) array (k the count of the first line)."""
-    if not lines:
+def _floats(blob: bytes, n: int, k: int, path: Path, what: str) -> np.ndarray:
+    """The numbers of ``n`` ``what`` lines (keyword blanked out, one line each in ``blob``) as (n, k)."""
+    if n == 0:
         return np.zeros((0, 3), np.float64)
-    text = b" ".join(lines)
-    counts = {len(l.split()) for l in (lines[0], lines[-1])}
     try:
-        flat = np.fromstring(text, dtype=np.float64, sep=" ")  # noqa: NPY201 (text mode: not deprecated)
+        flat = np.fromstring(blob, dtype=np.float64, sep=" ")  # noqa: NPY201 (text mode: not deprecated)
     except ValueError:
         flat = np.zeros(0)
-    k = counts.pop() if len(counts) == 1 else 0
-    if k <= 0 or flat.size != k * len(lines):
+    if k <= 0 or flat.size != k * n:  # lines of different lengths, or junk: line by line
         rows = []
-        for i, l in enumerate(lines):
-            parts = l.split()
+        for i, l in enumerate(x for x in blob.split(b"\n") if x.strip()):
             try:
-                rows.append([float(x) for x in parts])
+                rows.append([float(x) for x in l.split()])
             except ValueError:
-                raise MeshError(f"{path}: {what} line {i + 1}: expected numbers, got {l[:60].decode('utf-8', 'replace')!r}") from None
+                raise MeshError(f"{path}: {what} line {i + 1}: expected numbers, got "
+                                f"{l.strip()[:60].decode('utf-8', 'replace')!r}") from None
         k = min(len(r) for r in rows)
         if k == 0:
             raise MeshError(f"{path}: a {what} line has no numbers")
         flat = np.array([r[:k] for r in rows], dtype=np.float64).reshape(-1)
-    return flat.reshape(len(lines), k)
+        n = len(rows)
+    return flat.reshape(n, k)
 
 
-def _faces(bodies: list[bytes], path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """(corner table (C, 3) of v/vt/vn numbers as written, 0 where absent; corners per face (F,))."""
-    blob = b"\n".join(bodies)
+def _faces(blob: bytes, nfaces: int, path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(corner table (C, 3) of v/vt/vn numbers as written, 0 where absent; corners per face (F,)).
+
+    ``blob`` holds the face lines, keyword blanked out, one per line.
+    """
     a = np.frombuffer(blob, dtype=np.uint8)
-    tok = (a != 32) & (a != 9) & (a != 10) & (a != 13)
+    tok = a > 32  # not a space, tab, CR or LF
     starts = tok.copy()
     starts[1:] &= ~tok[:-1]
-    line = np.cumsum(a == 10)
-    per_face = np.bincount(line[starts], minlength=len(bodies))
-    ncorners = int(starts.sum())
-    slash = a == 47
-    token = np.cumsum(starts) - 1
-    per_corner = np.bincount(token[slash], minlength=ncorners) if ncorners else np.zeros(0, np.int64)
-    if ncorners and per_corner.min() != per_corner.max():
+    st = np.flatnonzero(starts)
+    del tok, starts
+    ncorners = len(st)
+    # corners per face: tokens between newlines
+    before_nl = np.searchsorted(st, np.flatnonzero(a == 10))
+    per_face = np.diff(np.r_[0, before_nl, ncorners])[:nfaces]
+    if ncorners == 0:
+        raise MeshError(f"{path}: a face has fewer than 3 corners")
+    s = blob[st[0]:st[0] + 80].split()[0].count(b"/")
+    if blob.count(b"/") != s * ncorners:
         # mixed "1/2/3" and "1" corners in one file: normalise every corner to v/vt/vn
-        bodies = [b" ".join(_full_corner(c) for c in b.split()) for b in bodies]
-        return _faces(bodies, path)
-    s = int(per_corner[0]) if ncorners else 0
+        lines = [l for l in blob.split(b"\n")][:nfaces]
+        return _faces(b"\n".join(b" ".join(_full_corner(c) for c in l.split()) for l in lines), nfaces, path)
     if s > 2:
         raise MeshError(f"{path}: a face corner has {s} '/' (expected v, v/vt, v//vn or v/vt/vn)")
-    text = blob.replace(b"//", b"/0/").replace(b"/", b" ")
+    text = blob.replace(b"//", b"/0/").replace(b"/", b" ") if s else blob
     try:
-        nums = np.fromstring(text, dtype=np.int64, sep=" ") if ncorners else np.zeros(0, np.int64)  # noqa: NPY201
+        nums = np.fromstring(text, dtype=np.int64, sep=" ")  # noqa: NPY201
     except ValueError:
         nums = None
     if nums is None or nums.size != ncorners * (s + 1):
         raise MeshError(f"{path}: a face line is not made of vertex numbers (v, v/vt, v//vn or v/vt/vn)")
-    table = np.zeros((ncorners, 3), np.int64)
+    big = nums.size and int(np.abs(nums).max()) >= 2 ** 31 - 1
+    table = np.zeros((ncorners, 3), np.int64 if big else np.int32)
     table[:, : s + 1] = nums.reshape(ncorners, s + 1)
     return table, per_face
 
@@ -122,28 +126,44 @@ def read_obj(path: Path) -> ObjData:
     if nfaces > limit("MESH_FACES"):
         raise MeshError(f"{path}: {nfaces} faces is over the mesh face limit of {limit('MESH_FACES')} "
                         f"(SINTESIS_MAX_MESH_FACES)")
-    lines = data.split(b"\n")
     a = np.frombuffer(data, dtype=np.uint8)
-    starts = np.r_[0, np.flatnonzero(a == 10) + 1]
-    padded = np.r_[a, np.zeros(2, np.uint8)]
-    c0, c1 = padded[starts], padded[starts + 1]
+    nl = np.flatnonzero(a == 10)
+    starts = np.r_[0, nl + 1]
+    ends = np.r_[nl, len(a)]
+    seg = np.diff(np.r_[starts, len(a)])  # each line's bytes with its newline
+    c0 = a[np.minimum(starts, len(a) - 1)] if len(a) else np.zeros(1, np.uint8)
+    c1 = a[np.minimum(starts + 1, len(a) - 1)] if len(a) else np.zeros(1, np.uint8)
+    c0 = np.where(starts < len(a), c0, 0)
+    c1 = np.where(starts + 1 < len(a), c1, 0)
     blank = (c1 == 32) | (c1 == 9)
     is_v = (c0 == 118) & blank
     is_vt = (c0 == 118) & (c1 == 116)
     is_vn = (c0 == 118) & (c1 == 110)
     is_f = (c0 == 102) & blank
-    v = [lines[i][2:] for i in np.flatnonzero(is_v).tolist()]
-    vt = [lines[i][3:] for i in np.flatnonzero(is_vt).tolist()]
-    vn = [lines[i][3:] for i in np.flatnonzero(is_vn).tolist()]
+
+    def blob(kind: np.ndarray, keyword: bytes) -> bytes:
+        """The lines of one kind, keyword blanked out (no other line of the kind has its letters)."""
+        text = a[np.repeat(kind, seg)].tobytes()
+        if b"#" in text:  # a comment after the numbers
+            text = re.sub(rb"#[^\n]*", b"", text)
+        return text.replace(keyword, b" " * len(keyword))
+
+    def width(kind: np.ndarray) -> int:
+        """Numbers on the first and the last line of a kind (0 when they differ)."""
+        idx = np.flatnonzero(kind)
+        if len(idx) == 0:
+            return 0
+        w = {len(data[starts[i]:ends[i]].split()) - 1 for i in (idx[0], idx[-1])}
+        return w.pop() if len(w) == 1 else 0
+
     face_lines = np.flatnonzero(is_f)
-    faces = [lines[i][2:] for i in face_lines.tolist()]
     faces_before = np.cumsum(is_f) - is_f  # face lines before each line
     # o, g, usemtl, mtllib: few lines, read one by one
     groups: list[tuple[int, str, str | None]] = []  # (first face, name, material) at every change
     mtllibs: list[str] = []
     name, material = "", None
     for i in np.flatnonzero((c0 == 111) | (c0 == 103) | (c0 == 117) | (c0 == 109)).tolist():
-        words = lines[i].split(None, 1)
+        words = data[starts[i]:ends[i]].split(None, 1)
         key = words[0] if words else b""
         arg = words[1].decode("utf-8", "replace").strip() if len(words) > 1 else ""
         if key in (b"o", b"g"):
@@ -154,19 +174,26 @@ def read_obj(path: Path) -> ObjData:
             groups.append((int(faces_before[i]), name, material))
         elif key == b"mtllib" and arg:
             mtllibs.append(arg)
-    negative = any(b"-" in f for f in faces)
-    if not faces:
+    if len(face_lines) == 0:
         raise MeshError(f"{path}: the file has no faces (no 'f' lines)")
-    pos = _floats(v, path, "v")
+    fblob = blob(is_f, b"f")
+    negative = b"-" in fblob
+    nv_lines, nvt_lines, nvn_lines = int(is_v.sum()), int(is_vt.sum()), int(is_vn.sum())
+    v = blob(is_v, b"v")
+    vt = blob(is_vt, b"vt") if nvt_lines else b""
+    vn = blob(is_vn, b"vn") if nvn_lines else b""
+    pos = _floats(v, nv_lines, width(is_v), path, "v")
+    del v
     if pos.shape[1] < 3:
         raise MeshError(f"{path}: a 'v' line has fewer than 3 coordinates")
     if pos.size and not (np.isfinite(pos).all() and np.abs(pos).max() <= np.finfo(np.float32).max):
         raise MeshError(f"{path}: a 'v' coordinate is not a finite number within the float32 range")
     colors = pos[:, 3:6] if pos.shape[1] >= 6 else None
     pos = pos[:, :3]
-    tex = _floats(vt, path, "vt")[:, :2] if vt else None
-    nor = _floats(vn, path, "vn")[:, :3] if vn else None
-    table, per_face = _faces(faces, path)
+    tex = _floats(vt, nvt_lines, width(is_vt), path, "vt")[:, :2] if nvt_lines else None
+    nor = _floats(vn, nvn_lines, width(is_vn), path, "vn")[:, :3] if nvn_lines else None
+    table, per_face = _faces(fblob, len(face_lines), path)
+    del fblob
     if negative:
         # the v, vt, vn lines read before each corner's face
         before = np.stack([np.cumsum(k)[face_lines] for k in (is_v, is_vt, is_vn)], axis=1)
@@ -175,7 +202,7 @@ def read_obj(path: Path) -> ObjData:
         table[neg] = corner_counts[neg] + table[neg] + 1
     table -= 1  # from 1-based; absent (0) becomes -1
     nv = len(pos)
-    for col, n, what in ((0, nv, "v"), (1, len(vt), "vt"), (2, len(vn), "vn")):
+    for col, n, what in ((0, nv, "v"), (1, 0 if tex is None else len(tex), "vt"), (2, 0 if nor is None else len(nor), "vn")):
         t = table[:, col]
         if col == 0 and t.min(initial=0) < 0:
             raise MeshError(f"{path}: a face corner has no vertex number")
@@ -199,7 +226,7 @@ def read_obj(path: Path) -> ObjData:
         out_pos, out_tex, out_nor, out_col = pos, None, None, colors
     else:
         cols = [table[:, 0]] + ([table[:, 1] + 1] if uses_vt else []) + ([table[:, 2] + 1] if uses_vn else [])
-        sizes = [nv] + ([len(vt) + 1] if uses_vt else []) + ([len(vn) + 1] if uses_vn else [])
+        sizes = [nv] + ([len(tex) + 1] if uses_vt else []) + ([len(nor) + 1] if uses_vn else [])
         if float(np.prod(sizes, dtype=np.float64)) < 2.0 ** 62:
             key = cols[0].copy()
             for c, n in zip(cols[1:], sizes[1:]):
@@ -230,7 +257,7 @@ def read_obj(path: Path) -> ObjData:
     bounds = [(0, "", None)] + groups
     parts: dict[tuple[str, str | None], list[np.ndarray]] = {}
     face_start_tri = np.cumsum(ntri) - ntri
-    total = len(faces)
+    total = len(face_lines)
     for i, (start, gname, gmat) in enumerate(bounds):
         end = bounds[i + 1][0] if i + 1 < len(bounds) else total
         if end <= start:
