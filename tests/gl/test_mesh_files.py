@@ -191,3 +191,19 @@ def test_mtl_normal_map_becomes_a_bump_map_with_tangents(tmp_path):
     without = render(tmp_path, {"mesh": "cube.obj"}, cam, [light])
     assert with_map.std() > 5
     assert np.abs(with_map - without).max() <= 3
+
+
+def test_gltf_image_outside_the_scene_folder_is_not_used(tmp_path, capfd):
+    sub = tmp_path / "scene"
+    sub.mkdir()
+    w.write_png(tmp_path / "tex.png", w.quadrant_texture())
+    w.textured_quad_gltf(sub / "quad.gltf", "../tex.png")
+    img = render(sub, {"mesh": "quad.gltf", "shading": "unlit"}, ortho((0, 0, 3), (0, 1, 0), 1.0))
+    err = capfd.readouterr().err
+    assert "outside the scene's folder" in err and "tex.png" in err
+    assert tuple(img[N // 4, N // 4]) == (255, 255, 255)  # drawn without the texture
+    # inside the folder, the same file is textured
+    w.write_png(sub / "tex.png", w.quadrant_texture())
+    w.textured_quad_gltf(sub / "quad.gltf", "tex.png")
+    img = render(sub, {"mesh": "quad.gltf", "shading": "unlit"}, ortho((0, 0, 3), (0, 1, 0), 1.0))
+    assert np.abs(img[N // 4, N // 4] - w.QUADRANTS["top-left"]).max() <= 10

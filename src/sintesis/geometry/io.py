@@ -55,7 +55,7 @@ def load_mesh_file(path: str | Path, warn=None) -> MeshFile:
     if ext == ".obj":
         parts, whole = _obj_parts(p, note, companions)
     elif ext in (".gltf", ".glb"):
-        parts = _gltf_parts(p, note)
+        parts = _gltf_parts(p, note, companions)
     else:
         if ext == ".stl":
             _check_stl(p, size)
@@ -148,8 +148,15 @@ def _gltf_json(p: Path) -> dict | None:
         return None
 
 
-def _gltf_parts(p: Path, note) -> list[MeshPart]:
+def _gltf_parts(p: Path, note, companions: list[Path]) -> list[MeshPart]:
     doc = _gltf_json(p)
+    if doc is not None:
+        # the external buffers and images the file names (what a scene's folder confinement checks)
+        for item in doc.get("buffers", []) + doc.get("images", []):
+            uri = item.get("uri") if isinstance(item, dict) else None
+            if isinstance(uri, str) and uri and not uri.startswith("data:"):
+                from urllib.parse import unquote
+                companions.append((p.parent / unquote(uri)).resolve())
     if doc is not None:  # count the faces from the accessors before trimesh reads the buffers
         acc = doc.get("accessors", [])
         faces = 0
@@ -194,9 +201,7 @@ def _gltf_material(m, cache: dict, p: Path, note) -> FileMaterial | None:
     if id(m) in cache:
         return cache[id(m)]
     out = FileMaterial(name=str(getattr(m, "name", "") or ""), source="gltf")
-    base = getattr(m, "baseColorFactor", None)
-    if base is None and hasattr(m, "main_color"):
-        base = m.main_color
+    base = getattr(m, "baseColorFactor", None)  # glTF's default: white
     b = np.asarray(base if base is not None else [255, 255, 255, 255], dtype=np.float64).reshape(-1)
     if b.max(initial=0) > 1.0:
         b = b / 255.0

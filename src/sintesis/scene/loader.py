@@ -472,7 +472,9 @@ class _Builder:
         """A mesh file read whole (kept as ``("file", key)``); its mesh when it is one part, else None."""
         from ..geometry.meshfile import warn
         mf = self.meshes[("file", key)] = load_mesh_file(self.resolve(ref), warn=lambda m: warn(f"{self.path}: {m}"))
-        self.files.extend(mf.files)  # the .mtl: a change reloads the scene
+        from .mesh_file_nodes import confine
+        confine(self, mf, ref)  # the file's own companions (.mtl, glTF buffers and images) stay in the folder too
+        self.files.extend(mf.files)  # a change to one reloads the scene
         return mf.parts[0].mesh if mf.single else None
 
     def node(self, o: ObjectSection, where: str) -> Node:

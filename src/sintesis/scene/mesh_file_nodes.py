@@ -87,6 +87,26 @@ def _texture(builder: "_Builder", path: Path | None, image: np.ndarray | None, l
     return load_texture(p, filter=filt)
 
 
+def confine(builder: "_Builder", mf: MeshFile, ref: str) -> None:
+    """A mesh file's companions outside the scene's folder: a glTF buffer is an error (the geometry would
+    come from outside), an image a warning (the file's textures are not used)."""
+    if builder.allow_outside:
+        return
+    from ..errors import SceneError
+    outside = [f for f in mf.files if not f.is_relative_to(builder.base)]
+    for f in outside:
+        if f.suffix.lower() in (".bin", ".glbin", ".buffer"):
+            raise SceneError(f"{builder.path}: {builder.where}{ref!r} reads {f.name!r} from outside the scene's "
+                             "folder (use --allow-outside to permit it)")
+    if outside:
+        _warn(builder, f"{builder.path}: {builder.where}{ref!r} names {outside[0].name!r}, outside the scene's "
+                       "folder; the file's textures are not used (use --allow-outside to permit it)")
+        for m in mf.materials():
+            m.texture_image = m.normal_image = None
+            m.texture = m.normal_map = None
+        mf.files = [f for f in mf.files if f not in outside]
+
+
 def _warn(builder: "_Builder", message: str) -> None:
     seen = builder.meshes.setdefault(("warned",), set())
     if message not in seen:
