@@ -45,3 +45,17 @@ def where(file: object | None, key: str | None = None) -> str:
     """Format the 'file: key: ' prefix of an error message."""
     parts = [str(p) for p in (file, key) if p not in (None, "")]
     return ": ".join(parts) + ": " if parts else ""
+
+
+def did_you_mean(word: object, choices, n: int = 1) -> str:
+    """`` (did you mean 'x'?)`` for the closest of ``choices`` to a misspelt ``word``, or ``""`` when none is close.
+
+    Case is ignored when comparing (``GL_REPEAT`` finds ``repeat``); the suggestion is spelt as in ``choices``.
+    """
+    import difflib
+    names = [str(c) for c in choices]
+    lowered = {c.lower(): c for c in names}
+    close = difflib.get_close_matches(str(word).lower(), list(lowered), n=n, cutoff=0.6)
+    if not close:
+        return ""
+    return " (did you mean " + " or ".join(repr(lowered[c]) for c in close) + "?)"

@@ -17,6 +17,7 @@ import numpy as np
 from ..errors import ParameterError
 
 LIGHT_TYPES = ("directional", "point", "spot")
+LIGHT_ALIASES = {"positional": "point"}  # the book's word for a point light
 
 
 def _vec(v, name: str, n: int = 3) -> tuple[float, ...]:
@@ -44,6 +45,7 @@ class Light:
     expressions: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self):
+        self.type = LIGHT_ALIASES.get(self.type, self.type)
         if self.type not in LIGHT_TYPES:
             raise ParameterError(f"light type {self.type!r}: expected one of {', '.join(LIGHT_TYPES)}")
         self.position = _vec(self.position, "position")

@@ -48,16 +48,62 @@ def _loc(loc: Iterable[Any]) -> str:
     return out or "(top level)"
 
 
+def _models(annotation) -> list:
+    """The pydantic model classes an annotation can hold (through Optional, Union, list and dict)."""
+    import typing
+    from pydantic import BaseModel
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [m for a in typing.get_args(annotation) for m in _models(a)]
+
+
+def _keys_at(loc: Iterable[Any]) -> list[str]:
+    """The keys the schema accepts in the table at ``loc`` (a pydantic error location), for a suggestion."""
+    models = [SceneFile]
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        named = [m for m in models if m.__name__ == part]
+        if named:  # a union branch's label: that branch
+            models = named
+            continue
+        inner = [m for model in models if part in model.model_fields
+                 for m in _models(model.model_fields[part].annotation)]
+        if not inner:
+            return []
+        models = inner
+    return sorted({k for m in models for k in m.model_fields})
+
+
+def _user_loc(loc) -> tuple:
+    """``loc`` without pydantic's union-branch labels: the keys a user wrote."""
+    return tuple(p for p in loc if _loc([p]) != "(top level)")
+
+
 def format_validation(err: ValidationError, file: Path | str) -> str:
-    # With unions pydantic reports one error per branch; the deepest one says the most.
-    e = max(err.errors(), key=lambda x: len([p for p in x["loc"] if _loc([p]) != "(top level)"]))
+    """One line for a pydantic error: file, key, what was expected, and the closest known key or value.
+
+    With unions pydantic reports one error per branch: the deepest one says the most (a wrong value
+    before a wrong type), and the other branches at the same key are the same problem, not more of them.
+    """
+    from ..errors import did_you_mean
+    errors = err.errors()
+    rank = {"extra_forbidden": 2, "literal_error": 2, "value_error": 2}
+    e = max(errors, key=lambda x: (len(_user_loc(x["loc"])), rank.get(x["type"], 0)))
     msg = e["msg"].removeprefix("Value error, ")
     if e["type"] == "extra_forbidden":
-        msg = "unknown key"
-    elif e["type"] == "literal_error":
-        msg = f"expected {e.get('ctx', {}).get('expected', 'one of the listed values')}, got {e.get('input')!r}"
-    extra = f" (and {len(err.errors()) - 1} more problems)" if len(err.errors()) > 1 else ""
-    return " ".join(f"{file}: {_loc(e['loc'])}: {msg}{extra}".splitlines())
+        key = str(e["loc"][-1])
+        msg = f"unknown key {key!r}{did_you_mean(key, _keys_at(e['loc'][:-1]))}"
+    where = _loc(e["loc"])
+    if e["type"] == "literal_error":
+        expected = e.get("ctx", {}).get("expected", "one of the listed values")
+        got = e.get("input")
+        values = re.findall(r"'([^']*)'", str(expected))
+        msg = f"expected {expected}, got {got!r}{did_you_mean(got, values)}"
+    chosen = _user_loc(e["loc"])
+    others = {_user_loc(x["loc"]) for x in errors} - {chosen[:k] for k in range(len(chosen) + 1)}
+    extra = f" (and {len(others)} more problem{'s' if len(others) > 1 else ''})" if others else ""
+    return " ".join(f"{file}: {where}: {msg}{extra}".splitlines())
 
 
 def parse_value(text: str) -> Any:
@@ -88,6 +134,7 @@ def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
         key, text = item.split("=", 1)
         key, val = key.strip(), parse_value(text.strip())
         if key in params:
+            _check_param_value(key, val, params[key], file)
             node = raw["params"]
             parts = key.split(".")
             for p in parts[:-1]:
@@ -97,9 +144,8 @@ def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
             else:
                 node[parts[-1]] = val
             continue
-        if "." not in key:
-            known = ", ".join(sorted(params)) or "none"
-            raise SceneError(f"{file}: --set {key}: the scene has no parameter {key!r} (parameters: {known})")
+        if "." not in key or key.split(".", 1)[0] not in SceneFile.model_fields:
+            _unknown_parameter(key, params, file)
         parts = key.split(".")
         node: Any = raw
         for i, p in enumerate(parts[:-1]):
@@ -126,6 +172,38 @@ def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
     return raw
 
 
+def _unknown_parameter(key: str, params: Mapping[str, Any], file: Path | str) -> None:
+    """``--set KEY=…`` where KEY is neither a parameter nor a key path into the file: say so, with the closest."""
+    from ..errors import did_you_mean
+    known = ", ".join(sorted(params)) or "none"
+    groups = {k.rsplit(".", 1)[0] for k in params if "." in k}
+    hint = did_you_mean(key, params) or did_you_mean(key, groups) or \
+        did_you_mean(key.split(".", 1)[0], SceneFile.model_fields)
+    raise SceneError(f"{file}: --set {key}: the scene has no parameter {key!r}{hint} (parameters: {known})")
+
+
+def _param_range(spec: Any) -> tuple[Any, Any]:
+    return (spec.get("min"), spec.get("max")) if isinstance(spec, dict) else (None, None)
+
+
+def check_param_range(name: str, value: float, spec: Any, where: str) -> None:
+    """Refuse a parameter value outside the ``min``/``max`` its scene declares (the viewer's keys and sliders
+    stop at the ends instead); ``where`` starts the message (``"FILE: --set NAME"``)."""
+    lo, hi = _param_range(spec)
+    numbers = all(x is None or (isinstance(x, (int, float)) and not isinstance(x, bool)) for x in (lo, hi))
+    if numbers and ((lo is not None and value < lo) or (hi is not None and value > hi)):
+        span = f"[{'−∞' if lo is None else f'{lo:g}'}, {'∞' if hi is None else f'{hi:g}'}]"
+        raise SceneError(f"{where}: {value:g} is outside the range {span} that the scene declares for {name}")
+
+
+def _check_param_value(key: str, val: Any, spec: Any, file: Path | str) -> None:
+    """A ``--set`` value for a parameter: a number within the parameter's declared range."""
+    if isinstance(val, bool) or not isinstance(val, (int, float)):
+        shown = val if isinstance(val, str) else str(val).lower() if isinstance(val, bool) else repr(val)
+        raise SceneError(f"{file}: --set {key}={shown}: expected a number for the parameter {key}")
+    check_param_range(key, float(val), spec, f"{file}: --set {key}")
+
+
 def read_toml(path: Path) -> dict:
     if not path.is_file():
         raise SceneError(f"{path}: no such scene file")
@@ -144,26 +222,61 @@ def read_toml(path: Path) -> dict:
 MAX_BASE_DEPTH = 8
 
 
-def merge(base: dict, over: Mapping) -> dict:
-    """``over`` on top of ``base``: tables merge key by key, everything else (arrays too) replaces."""
+# Arrays a scene adds to its base's (``[[objects]]``, ``[[lights]]``, …) rather than replacing them;
+# ``replace = ["objects"]`` at the top of the file replaces the named ones instead.
+APPENDED = ("objects", "lights", "particles", "mirrors", "views")
+
+
+def merge(base: dict, over: Mapping, replace: Iterable[str] = APPENDED) -> dict:
+    """``over`` on top of ``base``: tables merge key by key, everything else (arrays too) replaces.
+
+    ``replace`` (top level only) names the arrays that replace; the other arrays of :data:`APPENDED`
+    are the base's followed by ``over``'s. With the default (every one of them replaces) this is a plain
+    deep merge.
+    """
     out = dict(base)
     for k, v in over.items():
-        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = merge(out[k], v)
+        elif k in APPENDED and k not in replace and isinstance(v, list) and isinstance(out.get(k), list):
+            out[k] = [*out[k], *v]
+        else:
+            out[k] = v
     return out
+
+
+def _replaced(raw: dict, path: Path) -> tuple[str, ...]:
+    """The top-level ``replace = [...]`` of a scene with a base: the arrays it replaces instead of adding to."""
+    from ..errors import did_you_mean
+    names = raw.pop("replace", [])
+    if isinstance(names, str):
+        names = [names]
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise SceneError(f"{path}: replace: expected a list of array names such as [\"objects\"] "
+                         f"(any of {', '.join(APPENDED)})")
+    for n in names:
+        if n not in APPENDED:
+            raise SceneError(f"{path}: replace: {n!r} is not an array a base adds to{did_you_mean(n, APPENDED)} "
+                             f"(expected any of {', '.join(APPENDED)})")
+    return tuple(names)
 
 
 def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0, files: list | None = None) -> dict:
     """Read a scene file; a top-level ``base = "other.toml"`` is read first and this file merged over it.
 
-    Objects and other arrays of the base are kept unless this file gives the
-    same array; parameters and other tables merge key by key. ``files`` collects
-    the scene files read.
+    Tables (``[params]``, ``[camera]``, ``[render]``, …) merge key by key. The arrays ``objects``,
+    ``lights``, ``particles``, ``mirrors`` and ``views`` are added to the base's: this file's come after
+    them. A top-level ``replace = ["objects", …]`` makes the named ones replace the base's instead;
+    any other array (``menu``, ``post``, …) replaces. ``files`` collects the scene files read.
     """
     raw = read_toml(path)
     if files is not None:
         files.append(Path(path).resolve())
     ref = raw.pop("base", None)
+    replace = _replaced(raw, path)
     if ref is None:
+        if replace:
+            raise SceneError(f"{path}: replace: only a scene with a base = \"other.toml\" replaces its arrays")
         return raw
     if not isinstance(ref, str):
         raise SceneError(f"{path}: base: expected the path of another scene file")
@@ -173,7 +286,7 @@ def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0, file
     base_path = (folder / ref).resolve()
     if not allow_outside and not base_path.is_relative_to(folder):
         raise SceneError(f"{path}: base: {ref!r} is outside the scene's folder (use --allow-outside to permit it)")
-    return merge(read_with_base(base_path, allow_outside, depth + 1, files), raw)
+    return merge(read_with_base(base_path, allow_outside, depth + 1, files), raw, replace)
 
 
 def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: bool = False) -> Scene:
@@ -247,6 +360,7 @@ class _Builder:
                                          tuple(keys) if keys else None, str(v.get("label", "")))
                 except (KeyError, TypeError, ValueError):
                     raise SceneError(f"{self.path}: params.{name}: expected numbers for value/min/max/step") from None
+                check_param_range(name, params[name].value, v, f"{self.path}: params.{name}.value")
             else:
                 params[name] = Param(float(v))
         self.where = "camera: "

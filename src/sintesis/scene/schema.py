@@ -90,6 +90,12 @@ class LightSection(_Strict):
 
     _v = field_validator("position", "direction", "La", "Ld", "Ls", "attenuation")(_fixed(3, "this key"))
 
+    @field_validator("type", mode="before")
+    @classmethod
+    def _type(cls, v):
+        from .light import LIGHT_ALIASES
+        return LIGHT_ALIASES.get(v, v) if isinstance(v, str) else v
+
     @field_validator("attenuation")
     @classmethod
     def _att(cls, v):

@@ -1,0 +1,137 @@
+"""A new user's first steps on the command line: typos get the closest key, ranges are enforced,
+a scene adds to its base (issue: the Python API and the command line as a new user meets them)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sintesis.errors import SceneError, did_you_mean
+from sintesis.scene import load_scene
+
+from ..conftest import EXAMPLES
+
+CRANE = EXAMPLES / "scenes" / "crane.toml"
+
+
+def _one_line_error(run_cli, *argv):
+    code, out, err = run_cli(*argv)
+    assert code == 2 and "Traceback" not in err, err
+    assert err.count("\n") == 1, err
+    return err
+
+
+def test_did_you_mean_picks_the_closest_name_or_nothing():
+    assert did_you_mean("fov", ["fovy", "eye", "far"]) == " (did you mean 'fovy'?)"
+    assert did_you_mean("GL_REPEAT", ["repeat", "clamp", "mirror"]) == " (did you mean 'repeat'?)"
+    assert did_you_mean("zzzz", ["repeat", "clamp"]) == ""
+
+
+@pytest.mark.parametrize("text,key,suggestion", [
+    ("[camera]\nfov = 30\n", "camera.fov: unknown key 'fov'", "did you mean 'fovy'?"),
+    ("[[objects]]\nmesh = 'cube'\ncolour = [1, 0, 0]\n", "objects[0].colour: unknown key 'colour'",
+     "did you mean 'color'?"),
+    ("[[objects]]\nmesh = 'cube'\ntexture = { file = 'x.png', wrp = 'clamp' }\n",
+     "objects[0].texture.wrp: unknown key 'wrp'", "did you mean 'wrap'?"),
+    ("[[views]]\ncamera = { fovyy = 30 }\n", "views[0].camera.fovyy: unknown key", "did you mean 'fovy'?"),
+    ("[rendr]\n", "rendr: unknown key 'rendr'", "did you mean 'render'?"),
+])
+def test_a_misspelt_key_names_the_key_and_the_closest_one(run_cli, tmp_path, text, key, suggestion):
+    scene = tmp_path / "s.toml"
+    scene.write_text(text)
+    err = _one_line_error(run_cli, "render", scene, "-o", tmp_path / "o.png")
+    assert key in err and suggestion in err
+
+
+def test_a_union_key_with_a_bad_value_is_one_problem_with_a_suggestion(run_cli, tmp_path):
+    scene = tmp_path / "s.toml"
+    scene.write_text("[[objects]]\nmesh = 'plane'\ntexture = { file = 'x.png', wrap = 'GL_REPEAT' }\n")
+    err = _one_line_error(run_cli, "render", scene, "-o", tmp_path / "o.png")
+    assert "objects[0].texture.wrap: expected 'repeat', 'clamp' or 'mirror', got 'GL_REPEAT'" in err
+    assert "did you mean 'repeat'?" in err and "more problem" not in err
+
+
+def test_two_real_problems_are_still_counted(tmp_path):
+    scene = tmp_path / "s.toml"
+    scene.write_text("[[mirrors]]\nfoo = 1\n")
+    with pytest.raises(SceneError, match=r"\(and 1 more problem\)"):
+        load_scene(scene)
+
+
+def test_positional_is_the_books_word_for_a_point_light(tmp_path):
+    scene = tmp_path / "s.toml"
+    scene.write_text("[[lights]]\ntype = 'positional'\nposition = [1, 2, 3]\n")
+    (light,) = load_scene(scene).lights
+    assert light.type == "point" and light.position == (1.0, 2.0, 3.0)
+    from sintesis.scene import Light
+    assert Light(type="positional").type == "point"
+
+
+def test_set_a_misspelt_parameter_names_it_and_suggests_the_parameter(run_cli, tmp_path):
+    err = _one_line_error(run_cli, "render", CRANE, "-o", tmp_path / "o.png", "--set", "crane.turnn=3")
+    assert "--set crane.turnn" in err and "did you mean 'crane.turn'?" in err
+    err = _one_line_error(run_cli, "render", CRANE, "-o", tmp_path / "o.png", "--set", "turn=3")
+    assert "no parameter 'turn'" in err and "crane.turn" in err
+
+
+def test_set_a_key_path_with_a_typo_suggests_the_key(run_cli, tmp_path):
+    err = _one_line_error(run_cli, "render", CRANE, "-o", tmp_path / "o.png", "--set", "camera.fov=30")
+    assert "camera.fov: unknown key 'fov' (did you mean 'fovy'?)" in err
+
+
+@pytest.mark.parametrize("value", ["abc", "true", "[1, 2]"])
+def test_set_a_parameter_to_a_non_number_says_a_number_is_expected(run_cli, tmp_path, value):
+    err = _one_line_error(run_cli, "render", CRANE, "-o", tmp_path / "o.png", "--set", f"crane.turn={value}")
+    assert "--set crane.turn=" in err and "expected a number" in err
+
+
+def test_set_outside_the_declared_range_is_refused(run_cli, tmp_path):
+    out = tmp_path / "o.png"
+    err = _one_line_error(run_cli, "render", CRANE, "-o", out, "--set", "crane.hoist=20")
+    assert "--set crane.hoist: 20 is outside the range [0.5, 9]" in err and not out.exists()
+    err = _one_line_error(run_cli, "render", CRANE, "-o", out, "--set", "crane.trolley=1")
+    assert "outside the range [1.5, 9.5]" in err
+    # The ends themselves are in range.
+    assert load_scene(CRANE, ["crane.hoist=9", "crane.trolley=1.5"]).params["crane.hoist"].value == 9.0
+
+
+def test_a_file_value_outside_its_range_is_refused_and_set_param_clamps(tmp_path):
+    scene = tmp_path / "s.toml"
+    scene.write_text("[params]\nk = { value = 12, min = 0, max = 10 }\n")
+    with pytest.raises(SceneError, match=r"params\.k\.value: 12 is outside the range \[0, 10\]"):
+        load_scene(scene)
+    scene.write_text("[params]\nk = { value = 2, min = 0, max = 10 }\n")
+    sc = load_scene(scene)
+    assert sc.set_param("k", 50) == 10.0  # the viewer's keys and sliders stop at the ends
+
+
+# --------------------------------------------------------------------------- composition
+
+def test_a_scene_adds_its_light_to_the_base_crane_exercise_5_1():
+    base = load_scene(CRANE)
+    lit = load_scene(EXAMPLES / "scenes" / "crane_with_light.toml")
+    assert [n.name for _, n in lit.walk()] == [n.name for _, n in base.walk()]  # every object of the crane
+    assert len(lit.lights) == len(base.lights) + 1
+    assert lit.lights[:-1] == base.lights and lit.lights[-1].type == "point"
+    from sintesis.render import render_scene
+    a = render_scene(base, 80, 60).astype(float)
+    b = render_scene(lit, 80, 60).astype(float)
+    # The warm lamp adds red more than blue to the lit ground in front of the crane.
+    ground = (slice(45, 60), slice(20, 60))
+    dr = (b[ground][..., 0] - a[ground][..., 0]).mean()
+    db = (b[ground][..., 2] - a[ground][..., 2]).mean()
+    assert dr > 10 and dr > db + 5, (dr, db)
+
+
+def test_replace_makes_an_array_replace_the_bases(tmp_path):
+    (tmp_path / "base.toml").write_text("[[objects]]\nname = 'a'\nmesh = 'cube'\n[[lights]]\ntype = 'point'\n")
+    (tmp_path / "add.toml").write_text("base = 'base.toml'\n[[objects]]\nname = 'b'\nmesh = 'cube'\n"
+                                       "[[lights]]\ntype = 'spot'\n")
+    (tmp_path / "rep.toml").write_text("base = 'base.toml'\nreplace = ['objects']\n"
+                                       "[[objects]]\nname = 'b'\nmesh = 'cube'\n[[lights]]\ntype = 'spot'\n")
+    add, rep = load_scene(tmp_path / "add.toml"), load_scene(tmp_path / "rep.toml")
+    assert [n.name for n in add.nodes] == ["a", "b"] and [l.type for l in add.lights] == ["point", "spot"]
+    assert [n.name for n in rep.nodes] == ["b"] and [l.type for l in rep.lights] == ["point", "spot"]
+    (tmp_path / "bad.toml").write_text("base = 'base.toml'\nreplace = ['object']\n")
+    with pytest.raises(SceneError, match=r"replace: 'object' .*did you mean 'objects'\?"):
+        load_scene(tmp_path / "bad.toml")
