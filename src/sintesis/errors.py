@@ -59,3 +59,23 @@ def did_you_mean(word: object, choices, n: int = 1) -> str:
     if not close:
         return ""
     return " (did you mean " + " or ".join(repr(lowered[c]) for c in close) + "?)"
+
+
+class MissingExtraError(SintesisError):
+    """An optional feature's package is not installed; the message names the extra that installs it."""
+
+
+def require(module: str, extra: str, feature: str):
+    """Import ``module`` for an optional ``feature``, or fail with one line naming the extra to install.
+
+    ``require("dask.distributed", "distributed", "--workers")`` returns the module, or raises
+    :class:`MissingExtraError`: ``--workers needs dask.distributed, which is not installed: pip install
+    'sintesis[distributed]'``.
+    """
+    import importlib
+    try:
+        return importlib.import_module(module)
+    except ImportError as exc:
+        missing = getattr(exc, "name", None) or module
+        raise MissingExtraError(f"{feature} needs {missing}, which is not installed: "
+                                f"pip install 'sintesis[{extra}]'") from None

@@ -135,3 +135,37 @@ def test_replace_makes_an_array_replace_the_bases(tmp_path):
     (tmp_path / "bad.toml").write_text("base = 'base.toml'\nreplace = ['object']\n")
     with pytest.raises(SceneError, match=r"replace: 'object' .*did you mean 'objects'\?"):
         load_scene(tmp_path / "bad.toml")
+
+
+# --------------------------------------------------------------------------- missing extras
+
+def _without(modules: list[str], *argv, cwd=None):
+    """``sintesis ARGV`` in a fresh interpreter where ``modules`` cannot be imported (as if not installed)."""
+    import subprocess
+    import sys
+    code = ("import sys\n"
+            f"for m in {modules!r}: sys.modules[m] = None\n"
+            "from sintesis.cli import main\n"
+            f"sys.exit(main({[str(a) for a in argv]!r}))\n")
+    import os
+    env = dict(os.environ, PYTHONPATH=str(EXAMPLES.parent / "src"))
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=cwd, env=env)
+
+
+@pytest.mark.parametrize("modules,argv,extra", [
+    (["dask", "dask.distributed", "distributed"],
+     ["render", CRANE, "--frames", "0:2", "--workers", "2", "--size", "16x12", "-o", "{d}/f/%04d.png"],
+     "sintesis[distributed]"),
+    (["imageio", "imageio.v2", "imageio.v3", "imageio_ffmpeg"],
+     ["render", CRANE, "--frames", "0:2", "--size", "16x12", "-o", "{d}/film.mp4"], "sintesis[video]"),
+    (["imageio", "imageio.v2", "imageio.v3", "imageio_ffmpeg"],
+     ["image", "morph", EXAMPLES / "images" / "chelsea.png", EXAMPLES / "images" / "chelsea.png", "--frames", "2",
+      "-o", "{d}/morph.gif"], "sintesis[video]"),
+    (["glfw"], ["view", CRANE, "--max-seconds", "0.1"], "sintesis[viewer]"),
+])
+def test_a_missing_extra_is_one_line_naming_it_exit_2(tmp_path, modules, argv, extra):
+    res = _without(modules, *[str(a).format(d=tmp_path) for a in argv])
+    assert res.returncode == 2, res.stderr
+    assert res.stderr.count("\n") == 1 and "Traceback" not in res.stderr, res.stderr
+    assert f"pip install '{extra}'" in res.stderr and "not installed" in res.stderr
+    assert not (tmp_path / "film.mp4").exists() and not (tmp_path / "morph.gif").exists()

@@ -49,11 +49,9 @@ def render_frame_task(job: FrameJob, frame: int, pattern: str | None):
 
 
 def _client(workers: int | None, scheduler: str | None):
-    try:
-        from dask.distributed import Client, LocalCluster
-    except ImportError:  # pragma: no cover - depends on the installation
-        raise ParameterError("--workers/--scheduler need dask.distributed (pip install 'sintesis[distributed]')") \
-            from None
+    from ..errors import require
+    dd = require("dask.distributed", "distributed", "--workers/--scheduler")
+    Client, LocalCluster = dd.Client, dd.LocalCluster
     if scheduler:
         try:
             return Client(scheduler, timeout="20s"), None
@@ -88,8 +86,8 @@ def render_distributed(job: FrameJob, frames: FrameRange, output: str | Path, wo
                    job.samples, job.fps)
     if not todo:
         return report
+    client, cluster = _client(workers, scheduler)  # a missing dask is one line, before anything starts
     from dask.distributed import as_completed
-    client, cluster = _client(workers, scheduler)
     try:
         tag = uuid.uuid4().hex[:12]
         futures = [client.submit(render_frame_task, job, k, pattern, pure=False, key=f"sintesis-frame-{tag}-{k}")

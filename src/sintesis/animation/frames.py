@@ -77,7 +77,7 @@ def progress_bar(total: int, enabled: bool | None, desc: str = "render"):
         return _NoBar()
     try:
         from tqdm import tqdm
-    except ImportError:  # pragma: no cover - tqdm is in the video extra
+    except ImportError:  # pragma: no cover - tqdm is a core dependency
         return _NoBar()
     return tqdm(total=total, file=sys.stderr, unit="frame", desc=desc, dynamic_ncols=True, smoothing=0.1)
 

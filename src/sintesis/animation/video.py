@@ -148,11 +148,9 @@ class VideoWriter:
         self._atomic = atomic_path(self.path)
         self._tmp = self._atomic.__enter__()
         if self.kind == "video":
-            try:
-                import imageio.v2 as iio
-            except ImportError:  # pragma: no cover - depends on the installation
-                raise ParameterError("video output needs imageio and imageio-ffmpeg "
-                                     "(pip install 'sintesis[video]')") from None
+            from ..errors import require
+            iio = require("imageio.v2", "video", f"video output ({self.path.suffix})")
+            require("imageio_ffmpeg", "video", f"video output ({self.path.suffix})")
             codec = VIDEO_CODECS[self.path.suffix.lower()]
             self._writer = iio.get_writer(str(self._tmp), format="FFMPEG", mode="I", fps=self.fps, codec=codec,
                                           macro_block_size=1, pixelformat="yuv420p", quality=8,
@@ -174,7 +172,8 @@ class VideoWriter:
             if exc_type is None and self.kind == "gif":
                 if not self._frames:
                     raise ParameterError(f"{self.path}: no frames to write")
-                import imageio.v3 as iio3
+                from ..errors import require
+                iio3 = require("imageio.v3", "video", "GIF output")
                 iio3.imwrite(self._tmp, np.stack(self._frames), plugin="pillow", extension=".gif",
                              duration=1000.0 / self.fps, loop=0)
         except BaseException as e:

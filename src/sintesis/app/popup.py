@@ -169,10 +169,8 @@ class _Headless:
 
 
 def _imgui():
-    try:
-        from imgui_bundle import imgui
-    except ImportError:
-        raise ContextError("the pop-up menu is laid out by imgui: pip install 'sintesis[viewer]'") from None
+    from ..errors import require
+    imgui = require("imgui_bundle", "viewer", "the pop-up menu (laid out by imgui)").imgui
     if not hasattr(imgui, "ImTextureStatus"):  # textures in the draw data: imgui 1.92 (imgui-bundle 1.92)
         raise ContextError(f"drawing the pop-up menu without a window needs imgui-bundle 1.92 or later "
                            f"(this is imgui {imgui.get_version()})")

@@ -37,11 +37,8 @@ HELP_TITLE = "Keys (F1 to close)"
 
 
 def _glfw():
-    try:
-        import glfw
-    except ImportError:
-        raise ContextError("the viewer needs the glfw package (pip install 'sintesis[viewer]'); " + HELP_HINT) from None
-    return glfw
+    from ..errors import require
+    return require("glfw", "viewer", f"the viewer ({HELP_HINT})")
 
 
 def display_problem() -> str | None:
@@ -69,10 +66,10 @@ class Window:
     """A GLFW window running an :class:`App` (a :class:`~sintesis.app.viewer.Viewer` draws its scene)."""
 
     def __init__(self, app: App, samples: int = 0, vsync: bool = True, visible: bool = True):
+        glfw = self.glfw = _glfw()  # a missing package first: installing it is the first thing to do
         problem = display_problem()
         if problem:
             raise ContextError(f"cannot open a window: {problem}; {HELP_HINT}")
-        glfw = self.glfw = _glfw()
         self.app = app
         errors: list[str] = []
         glfw.ERROR_REPORTING = "ignore"
@@ -117,7 +114,8 @@ class Window:
 
     # --- imgui -------------------------------------------------------------
     def _init_imgui(self) -> None:
-        from imgui_bundle import imgui
+        from ..errors import require
+        imgui = require("imgui_bundle", "viewer", "the viewer's menus and overlays").imgui
         from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
         self.imgui = imgui
         imgui.create_context()

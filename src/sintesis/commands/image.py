@@ -256,18 +256,16 @@ def write_frames(output: str | Path, frames, fps: float = 15.0) -> None:
         return
     suffix = Path(out).suffix.lower()
     if suffix == ".gif":
-        import imageio.v3 as iio
+        from ..errors import require
+        iio = require("imageio.v3", "video", "GIF output")
         stack = [np.asarray(f)[..., :3] if np.asarray(f).ndim == 3 else f for f in frames]
         with atomic_path(out) as tmp:
             iio.imwrite(tmp, np.stack(stack), extension=".gif", duration=1000.0 / fps, loop=0)
         return
     if suffix in VIDEO_SUFFIXES:
-        try:
-            import imageio.v2 as iio2
-            import imageio_ffmpeg  # noqa: F401  (the writer's backend; say so if it is missing)
-        except ImportError:
-            raise ParameterError("video output needs imageio and imageio-ffmpeg (pip install 'sintesis[video]'); "
-                                 "or write frames/%04d.png") from None
+        from ..errors import require
+        iio2 = require("imageio.v2", "video", f"video output ({suffix}; or write frames/%04d.png)")
+        require("imageio_ffmpeg", "video", f"video output ({suffix}; or write frames/%04d.png)")
         with atomic_path(out) as tmp:
             writer = iio2.get_writer(tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264",
                                      macro_block_size=1, ffmpeg_log_level="error")
