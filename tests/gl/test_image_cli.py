@@ -37,7 +37,7 @@ def cli(capsys, *args):
     (["convolve", "--kernel", "0,-1,0;-1,5,-1;0,-1,0"], lambda a, b: imaging.convolve(a, "sharpen")),
     (["flip", "--vertical"], lambda a, b: a[::-1]),
     (["scale", "--factor", "0.5"], lambda a, b: imaging.scale(a, 0.5)),
-    (["swirl", "--angle", "2", "--radius", "0.4"], lambda a, b: imaging.swirl(a, 2.0, 0.4)),
+    (["swirl", "--angle", "90", "--radius", "0.4"], lambda a, b: imaging.swirl(a, np.pi / 2, 0.4)),  # degrees
     (["warp", "--grid", "8x8", "--function", "ripple"], lambda a, b: imaging.warp(a, "ripple", (8, 8))),
     (["fxaa"], lambda a, b: imaging.fxaa(a)),
 ])
@@ -60,6 +60,24 @@ def test_two_image_effects_and_chain(files, capsys):
     assert code == 0, err
     np.testing.assert_array_equal(read_image(tmp / "c.png"),
                                   imaging.chain(a, ["grayscale", ("convolve", "edges"), ("brightness", 1.6)]))
+
+
+@pytest.mark.parametrize("step", ["swirl:90:0.4", "swirl:angle=90:radius=0.4", "swirl:radius=0.4:angle=90"])
+def test_chain_swirl_angle_is_degrees(files, capsys, step):
+    tmp, a, _ = files
+    code, err = cli(capsys, "image", "chain", tmp / "a.png", "-o", tmp / "s.png", step)
+    assert code == 0, err
+    np.testing.assert_array_equal(read_image(tmp / "s.png"), imaging.swirl(a, np.pi / 2, 0.4))
+    assert not np.array_equal(read_image(tmp / "s.png"), imaging.swirl(a, 90.0, 0.4))
+
+
+def test_image_prints_one_summary_line(files, capsys):
+    tmp, a, _ = files
+    code = main(["image", "negative", str(tmp / "a.png"), "-o", str(tmp / "n.png")])
+    out = capsys.readouterr()
+    assert code == 0 and out.out == f"{tmp / 'n.png'} (37x23, negative)\n" and out.err == ""
+    main(["image", "chain", str(tmp / "a.png"), "-o", str(tmp / "c.png"), "grayscale", "swirl:45"])
+    assert capsys.readouterr().out == f"{tmp / 'c.png'} (37x23, 2 steps)\n"
 
 
 def test_warp_with_a_displacement_file(files, capsys):

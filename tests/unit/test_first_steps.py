@@ -169,3 +169,41 @@ def test_a_missing_extra_is_one_line_naming_it_exit_2(tmp_path, modules, argv, e
     assert res.stderr.count("\n") == 1 and "Traceback" not in res.stderr, res.stderr
     assert f"pip install '{extra}'" in res.stderr and "not installed" in res.stderr
     assert not (tmp_path / "film.mp4").exists() and not (tmp_path / "morph.gif").exists()
+
+
+# --------------------------------------------------------------------------- progress and summary lines
+
+@pytest.fixture
+def terminal(monkeypatch):
+    """Call it in the test: stderr (the capture of the test's call) reads as a terminal, bars appear at once."""
+    import sys
+
+    from sintesis.commands import _progress
+    monkeypatch.setattr(_progress, "DELAY", 0.0)
+    return lambda: monkeypatch.setattr(sys.stderr, "isatty", lambda: True, raising=False)
+
+
+def test_image_morph_shows_a_bar_on_a_terminal_and_a_summary(run_cli, tmp_path, terminal):
+    terminal()
+    img = EXAMPLES / "images" / "chelsea.png"
+    code, out, err = run_cli("image", "morph", img, img, "--frames", "3", "-o", tmp_path / "m" / "%02d.png")
+    assert code == 0, err
+    assert "image morph" in err and "3/3" in err
+    assert sorted(p.name for p in (tmp_path / "m").iterdir()) == ["00.png", "01.png", "02.png"]
+    assert out.count("\n") == 1 and "3 frames" in out
+
+
+def test_no_bar_off_a_terminal(run_cli, tmp_path):
+    img = EXAMPLES / "images" / "chelsea.png"
+    code, out, err = run_cli("image", "morph", img, img, "--frames", "2", "-o", tmp_path / "%02d.png")
+    assert code == 0 and err == ""
+
+
+def test_mesh_info_and_image_chain_show_bars_on_a_terminal(run_cli, tmp_path, terminal):
+    terminal()
+    code, out, err = run_cli("mesh", "info", "sphere")
+    assert code == 0 and "mesh info" in err and "3/3" in err and "vertices" in out
+    code, out, err = run_cli("image", "chain", EXAMPLES / "images" / "chelsea.png", "-o", tmp_path / "c.png",
+                             "grayscale", "swirl:90")
+    assert code == 0 and "image chain" in err and "3/3" in err
+    assert out.strip().endswith("2 steps)")

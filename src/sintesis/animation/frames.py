@@ -70,8 +70,11 @@ class FrameRenderer:
         self.renderer.release()
 
 
-def progress_bar(total: int, enabled: bool | None, desc: str = "render"):
-    """A tqdm bar on stderr (frames/s and time left); ``enabled=None`` means only on a terminal."""
+def progress_bar(total: int, enabled: bool | None, desc: str = "render", unit: str = "frame", delay: float = 0.0):
+    """A tqdm bar on stderr (frames/s and time left); ``enabled=None`` means only on a terminal.
+
+    ``delay``: seconds before the bar appears, so that a job shorter than that shows none.
+    """
     show = sys.stderr.isatty() if enabled is None else bool(enabled)
     if not show:
         return _NoBar()
@@ -79,7 +82,7 @@ def progress_bar(total: int, enabled: bool | None, desc: str = "render"):
         from tqdm import tqdm
     except ImportError:  # pragma: no cover - tqdm is a core dependency
         return _NoBar()
-    return tqdm(total=total, file=sys.stderr, unit="frame", desc=desc, dynamic_ncols=True, smoothing=0.1)
+    return tqdm(total=total, file=sys.stderr, unit=unit, desc=desc, dynamic_ncols=True, smoothing=0.1, delay=delay)
 
 
 class _NoBar:
@@ -88,6 +91,13 @@ class _NoBar:
 
     def close(self) -> None:
         pass
+
+    def set_postfix_str(self, s: str = "", refresh: bool = True) -> None:
+        pass
+
+    @staticmethod
+    def write(s: str, file=None) -> None:
+        print(s, file=file)
 
     def __enter__(self):
         return self

@@ -43,19 +43,24 @@ def run(args) -> int:
         raise ParameterError(f"--samples must be ≥ 0, got {args.samples}")
     out = args.output
     out.mkdir(parents=True, exist_ok=True)
+    from ._progress import bar
     rows, failed = [], 0
     t0 = time.perf_counter()
-    for e in chosen:
-        t = time.perf_counter()
-        try:
-            img = e.render() if args.small else e.render_readable(args.samples)
-        except SintesisError as exc:
-            failed += 1
-            print(f"{e.id}: FAILED: {exc}", file=sys.stderr)
-            continue
-        write_image(out / f"{e.id}.png", img)
-        rows.append(e)
-        print(f"{e.id:<28} {img.shape[1]}x{img.shape[0]}  {time.perf_counter() - t:5.2f} s")
+    with bar(len(chosen), "gallery", unit="entry") as progress:  # k/N entries on a terminal
+        for e in chosen:
+            t = time.perf_counter()
+            try:
+                img = e.render() if args.small else e.render_readable(args.samples)
+            except SintesisError as exc:
+                failed += 1
+                progress.write(f"{e.id}: FAILED: {exc}", file=sys.stderr)
+                progress.update(1)
+                continue
+            write_image(out / f"{e.id}.png", img)
+            rows.append(e)
+            progress.write(f"{e.id:<28} {img.shape[1]}x{img.shape[0]}  {time.perf_counter() - t:5.2f} s",
+                           file=sys.stdout)
+            progress.update(1)
     with atomic_path(out / "index.html") as tmp:
         tmp.write_text(_index(rows, args.small), encoding="utf-8")
     print(f"{len(rows)} entries in {time.perf_counter() - t0:.1f} s → {out}/index.html")

@@ -75,7 +75,7 @@ def add_parser(sub) -> None:
     e.add_argument("--factor", type=float, required=True, help="output size = round(factor · size)")
     _io(e)
     e = effects.add_parser("swirl", help="turn the middle of the image (Figure 9.1)")
-    e.add_argument("--angle", type=float, default=3.0, help="radians at the centre (default 3.0)")
+    e.add_argument("--angle", type=float, default=180.0, help="degrees of turn at the centre (default 180)")
     e.add_argument("--radius", type=float, default=0.5, help="fraction of the shorter side (default 0.5)")
     e.add_argument("--center", default="0.5,0.5", help="fraction of width,height (default 0.5,0.5)")
     _io(e)
@@ -128,7 +128,7 @@ def add_parser(sub) -> None:
                            description="Steps are NAME[:VALUE[:VALUE…]] (values may be key=value): "
                                        "brightness:1.6, negative, grayscale[:rec709], "
                                        "convolve:PRESET|KERNEL[:WRAP[:normalize]], flip:horizontal|vertical, "
-                                       "scale:FACTOR, swirl:ANGLE[:RADIUS], warp[:ripple|FILE[:GRID]], fxaa, "
+                                       "scale:FACTOR, swirl:DEGREES[:RADIUS] (the angle in degrees, as everywhere on the command line), warp[:ripple|FILE[:GRID]], fxaa, "
                                        "shader:FILE[:NAME=VALUE…] (your fragment shader, FILE or book:listing-9.N).")
     e.add_argument("input", help="image file")
     e.add_argument("-o", "--output", required=True, help="output image file")
@@ -145,10 +145,42 @@ def _center(text: str) -> tuple[float, float]:
     return x, y
 
 
+def swirl_radians(steps: list[str]) -> list[str]:
+    """Chain steps with a swirl's angle, given in degrees on the command line, as the radians the pass takes.
+
+    ``swirl:90`` and ``swirl:angle=90:radius=0.4`` turn the middle by 90°; a value that is not a number is left
+    for the step's own message.
+    """
+    import math
+    out = []
+    for step in steps:
+        name, *values = step.split(":")
+        if name.strip() == "swirl":
+            for i, v in enumerate(values):
+                key, eq, val = v.partition("=")
+                if (eq and key.strip() == "angle") or (not eq and i == 0):
+                    try:
+                        rad = repr(math.radians(float(val if eq else v)))
+                    except ValueError:
+                        break
+                    values[i] = f"{key}={rad}" if eq else rad
+                    break
+            step = ":".join([name, *values])
+        out.append(step)
+    return out
+
+
+def _summary(output, image, what: str) -> None:
+    """The one line a successful ``sintesis image`` prints: the file, its size, what was done."""
+    h, w = image.shape[:2]
+    print(f"{output} ({w}x{h}, {what})")
+
+
 def run(args) -> int:
     from .. import imaging
     from ..errors import ParameterError
     from ..images import read_image, write_image
+    from ._progress import bar, track
 
     effect = {"greyscale": "grayscale"}.get(args.effect, args.effect)
     if effect is None:
@@ -164,53 +196,77 @@ def run(args) -> int:
             if args.displace else None
         pairs = imaging.load_pairs(args.pairs) if args.pairs else None
         frames = imaging.morph_frames(a, b, args.frames, args.grid, displacement, pairs, tile=tile)
-        write_frames(args.output, frames, args.fps)
+        write_frames(args.output, track(frames, args.frames, "image morph"), args.fps)
+        h, w = a.shape[:2]
+        print(f"{args.output} ({args.frames} frames, {w}x{h}, {args.fps:g} fps)")
         return 0
 
     if effect == "shader":
         run_shader(args, tile)
         return 0
 
-    if effect in ("blend", "difference"):
-        a, b = read_image(args.input_a), read_image(args.input_b)
-        out = imaging.blend(a, b, args.alpha, tile=tile) if effect == "blend" else imaging.difference(a, b, tile=tile)
-        write_image(args.output, out)
-        return 0
+    # Three stages on the bar (read, process, write): a big image takes seconds in each.
+    with bar(3, f"image {effect}") as stages:
+        if effect in ("blend", "difference"):
+            a, b = read_image(args.input_a), read_image(args.input_b)
+            stages.update(1)
+            out = imaging.blend(a, b, args.alpha, tile=tile) if effect == "blend" else \
+                imaging.difference(a, b, tile=tile)
+            stages.update(1)
+            write_image(args.output, out)
+            stages.update(1)
+            what = f"alpha {args.alpha:g}" if effect == "blend" else "difference"
+        else:
+            img = read_image(args.input)
+            stages.update(1)
+            out, what = _effect(effect, img, args, tile)
+            stages.update(1)
+            write_image(args.output, out)
+            stages.update(1)
+    _summary(args.output, out, what)
+    return 0
 
-    img = read_image(args.input)
+
+def _effect(effect: str, img, args, tile):
+    """One effect of one image: (the image, a few words for the summary line)."""
+    import math
+
+    from .. import imaging
+    from ..errors import ParameterError
     if effect == "brightness":
-        out = imaging.brightness(img, args.factor, tile=tile)
-    elif effect == "negative":
-        out = imaging.negative(img, tile=tile)
-    elif effect == "grayscale":
-        out = imaging.grayscale(img, args.weights, tile=tile)
-    elif effect == "convolve":
+        return imaging.brightness(img, args.factor, tile=tile), f"brightness ×{args.factor:g}"
+    if effect == "negative":
+        return imaging.negative(img, tile=tile), "negative"
+    if effect == "grayscale":
+        return imaging.grayscale(img, args.weights, tile=tile), f"grayscale ({args.weights})"
+    if effect == "convolve":
         kernel = imaging.as_kernel(args.preset or args.kernel, args.normalize)
         note = imaging.even_note(kernel)
         if note:
             print(f"sintesis image convolve: {note}", file=sys.stderr)
         out = imaging.convolve(img, kernel, wrap=args.wrap, tile=tile)
-    elif effect == "flip":
-        out = imaging.flip(img, "horizontal" if args.horizontal else "vertical", tile=tile)
-    elif effect == "scale":
-        out = imaging.scale(img, args.factor, tile=tile)
-    elif effect == "swirl":
-        out = imaging.swirl(img, args.angle, args.radius, _center(args.center), tile=tile)
-    elif effect == "warp":
+        return out, f"{kernel.shape[0]}x{kernel.shape[1]} kernel, wrap {args.wrap}"
+    if effect == "flip":
+        how = "horizontal" if args.horizontal else "vertical"
+        return imaging.flip(img, how, tile=tile), f"flipped {how}"
+    if effect == "scale":
+        return imaging.scale(img, args.factor, tile=tile), f"scaled ×{args.factor:g}"
+    if effect == "swirl":
+        out = imaging.swirl(img, math.radians(args.angle), args.radius, _center(args.center), tile=tile)
+        return out, f"swirl {args.angle:g}°"
+    if effect == "warp":
         grid = imaging.parse_grid(args.grid) if args.grid else None
         if args.displace:
             displacement, grid = imaging.load_displacement(args.displace, grid)
         else:
             displacement = args.function or "ripple"
-        out = imaging.warp(img, displacement, grid, tile=tile)
-    elif effect == "fxaa":
-        out = imaging.fxaa(img, tile=tile)
-    elif effect == "chain":
-        out = imaging.chain(img, args.steps, tile=tile)
-    else:  # pragma: no cover - argparse only offers the effects above
-        raise ParameterError(f"unknown effect {effect!r}")
-    write_image(args.output, out)
-    return 0
+        return imaging.warp(img, displacement, grid, tile=tile), "warp"
+    if effect == "fxaa":
+        return imaging.fxaa(img, tile=tile), "fxaa"
+    if effect == "chain":
+        steps = swirl_radians(list(args.steps))
+        return imaging.chain(img, steps, tile=tile), f"{len(steps)} step{'s' if len(steps) != 1 else ''}"
+    raise ParameterError(f"unknown effect {effect!r}")  # pragma: no cover - argparse offers only the above
 
 
 def run_shader(args, tile: int | None) -> None:
@@ -230,6 +286,7 @@ def run_shader(args, tile: int | None) -> None:
     images = [read_image(args.input)] + ([read_image(args.input2)] if given == 2 else [])
     out = imaging.shader(images[0], p, *images[1:], tile=tile)
     write_image(args.output, out)
+    _summary(args.output, out, p.label)
 
 
 def write_frames(output: str | Path, frames, fps: float = 15.0) -> None:

@@ -17,15 +17,22 @@ def add_parser(sub) -> None:
 def run(args) -> int:
     from ..geometry import load_mesh, make_primitive, stripify
     from ..geometry.primitives import is_primitive
+    from ..geometry.topology import report_lines
+    from ._progress import bar
     name = str(args.file)
-    # As a scene's ``mesh = "…"``: a built-in name (the teapot too), else a file; a bare word that is
-    # neither (no suffix, no folder, no such file) is a misspelt name, and the error lists the names.
-    if is_primitive(name) or not (args.file.exists() or "." in name or "/" in name):
-        mesh = make_primitive(name)
-    else:
-        mesh = load_mesh(args.file)
-    rep = mesh.edge_report()
-    lo, hi = mesh.bounds()
+    with bar(3, "mesh info") as progress:  # load, edges, details: seconds each on a big mesh
+        # As a scene's ``mesh = "…"``: a built-in name (the teapot too), else a file; a bare word that is
+        # neither (no suffix, no folder, no such file) is a misspelt name, and the error lists the names.
+        if is_primitive(name) or not (args.file.exists() or "." in name or "/" in name):
+            mesh = make_primitive(name)
+        else:
+            mesh = load_mesh(args.file)
+        progress.update(1)
+        rep = mesh.edge_report()
+        lo, hi = mesh.bounds()
+        progress.update(1)
+        details = report_lines(mesh)
+        progress.update(1)
     print(f"file            {args.file}")
     print(f"vertices        {mesh.vertex_count}")
     print(f"triangles       {mesh.triangle_count}")
@@ -33,8 +40,6 @@ def run(args) -> int:
     print(f"winding         {'consistent' if rep['consistent'] else 'INCONSISTENT'}"
           f" ({rep['inconsistent_edges']} edges traversed twice the same way)")
     # Exercise 2.1's questions, by name: which edges and triangles, which way round, where the border runs.
-    from ..geometry.topology import report_lines
-    details = report_lines(mesh)
     for label, text in details:
         if label != "border":
             print(f"{label:<16}{text}")
