@@ -11,7 +11,7 @@ from pathlib import Path
 from setuptools import setup
 from setuptools.command.build_py import build_py
 
-SHIPPED = ("scenes", "textures", "images")  # the examples/ folders that gallery entries load
+SHIPPED = ("scenes", "textures", "images", "notebooks")  # what gallery entries load and `sintesis examples` copies
 
 
 class build_py_with_examples(build_py):

@@ -22,6 +22,7 @@ COMMANDS = {
     "image": "image",
     "pick": "pick",
     "view": "view",
+    "examples": "examples",
 }
 
 

@@ -207,3 +207,80 @@ def test_mesh_info_and_image_chain_show_bars_on_a_terminal(run_cli, tmp_path, te
                              "grayscale", "swirl:90")
     assert code == 0 and "image chain" in err and "3/3" in err
     assert out.strip().endswith("2 steps)")
+
+
+# --------------------------------------------------------------------------- a pip user's start
+
+def _sintesis(*argv, cwd):
+    """``python -m sintesis``-free: the console entry point's main() in a fresh interpreter, run in ``cwd``."""
+    return _without([], *argv, cwd=cwd)
+
+
+def test_examples_copies_everything_and_a_copied_scene_renders_outside_the_repository(tmp_path):
+    dest = tmp_path / "mine"
+    res = _sintesis("examples", dest, cwd=tmp_path)
+    assert res.returncode == 0, res.stderr
+    shipped = sorted(p.relative_to(EXAMPLES).as_posix() for d in ("scenes", "textures", "images", "notebooks")
+                     for p in (EXAMPLES / d).rglob("*") if p.is_file() and "__pycache__" not in p.parts)
+    copied = sorted(p.relative_to(dest).as_posix() for p in dest.rglob("*") if p.is_file())
+    assert copied == shipped
+    assert f"copied {len(shipped)} example files into {dest}" in res.stdout
+    assert "sintesis render crane.toml" in res.stdout and "sintesis view crane.toml" in res.stdout
+    # From the copy, far from the checkout: a scene with a base, meshes and textures of its own folder.
+    for scene in ("crane_with_light.toml", "ch8_bump.toml"):
+        out = tmp_path / f"{scene}.png"
+        res = _sintesis("render", scene, "-o", out, "--size", "80x60", cwd=dest / "scenes")
+        assert res.returncode == 0, res.stderr
+        from sintesis.images import read_image
+        img = read_image(out)[..., :3].astype(float)
+        assert img.std() > 5, f"{scene}: a blank image"
+    # A second copy would overwrite: refused in one line, unless --force.
+    res = _sintesis("examples", dest, cwd=tmp_path)
+    assert res.returncode == 2 and "already there" in res.stderr and "--force" in res.stderr
+    (dest / "scenes" / "crane.toml").write_text("changed")
+    assert _sintesis("examples", dest, "--force", cwd=tmp_path).returncode == 0
+    assert (dest / "scenes" / "crane.toml").read_bytes() == (EXAMPLES / "scenes" / "crane.toml").read_bytes()
+
+
+def _mesh_stats(img):
+    bg = img[0, 0, :3].astype(int)
+    fg = np.abs(img[..., :3].astype(int) - bg).sum(axis=2) > 30
+    return bg, fg
+
+
+def test_render_a_mesh_file_directly_is_lit_framed_and_not_blank(run_cli, tmp_path):
+    import trimesh
+    box = trimesh.creation.box(extents=(2.0, 1.0, 3.0))
+    box.apply_translation((10.0, -4.0, 7.0))  # far from the origin: the camera must find it
+    box.export(tmp_path / "box.stl")
+    out = tmp_path / "box.png"
+    code, stdout, err = run_cli("render", tmp_path / "box.stl", "-o", out, "--size", "160x120")
+    assert code == 0, err
+    assert stdout == f"{out} (160x120)\n"
+    from sintesis.images import read_image
+    img = read_image(out)
+    bg, fg = _mesh_stats(img)
+    assert 0.1 < fg.mean() < 0.9, fg.mean()  # framed: the box fills a good part of the picture
+    ys, xs = np.nonzero(fg)
+    assert xs.min() > 0 and xs.max() < 159 and ys.min() > 0 and ys.max() < 119  # and all of it
+    # Lit: its three visible faces are flat (a box is drawn faceted) and of three different brightnesses.
+    grey = img[..., :3].astype(int).sum(axis=2)[fg]
+    levels = np.unique(grey // 6)
+    counts = np.array([(grey // 6 == v).sum() for v in levels])
+    big = np.sort(levels[counts > 0.08 * fg.sum()])
+    assert len(big) >= 3 and big[-1] - big[0] > 10, (levels, counts)
+    assert grey.mean() > 120  # lit, not black
+
+
+def test_a_mesh_file_takes_set_and_refuses_frames(run_cli, tmp_path):
+    import trimesh
+    trimesh.creation.icosphere(subdivisions=3).export(tmp_path / "ball.obj")
+    out = tmp_path / "ball.png"
+    code, _, err = run_cli("render", tmp_path / "ball.obj", "-o", out, "--size", "64x48",
+                           "--set", "render.background=[0, 0, 0]")
+    assert code == 0, err
+    from sintesis.images import read_image
+    img = read_image(out)
+    assert tuple(img[0, 0, :3]) == (0, 0, 0) and img[24, 32, :3].astype(int).sum() > 150  # a smooth lit ball
+    code, _, err = run_cli("render", tmp_path / "ball.obj", "-o", tmp_path / "f%02d.png", "--frames", "0:2")
+    assert code == 2 and "a mesh file renders one image" in err

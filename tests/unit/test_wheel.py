@@ -66,6 +66,8 @@ def test_wheel_carries_shaders_data_and_examples(dist):
     scenes = {f"sintesis/examples/scenes/{p.relative_to(ROOT / 'examples' / 'scenes').as_posix()}"
               for p in (ROOT / "examples" / "scenes").rglob("*") if p.is_file()}
     assert scenes <= names, f"example scenes missing: {sorted(scenes - names)[:5]}"
+    notebooks = {f"sintesis/examples/notebooks/{p.name}" for p in (ROOT / "examples" / "notebooks").glob("*.ipynb")}
+    assert notebooks and notebooks <= names, f"notebooks missing: {sorted(notebooks - names)[:5]}"  # sintesis examples
     assert not any(n.startswith(("tests/", "docs/", "examples/")) for n in names), "only the package is installed"
     assert f"sintesis-{_version()}.dist-info/METADATA" in names  # the version comes from sintesis.__version__
 
@@ -116,6 +118,12 @@ def check_smoke(py: Path, work: Path) -> None:
     assert shots == ["exercise-3.1.png", "exercise-3.2.png", "exercise-3.3.png", "exercise-3.4.png",
                      "exercise-3.5.png"], shots
     assert np.asarray(read_image(work / "gallery" / "exercise-3.5.png"))[..., :3].std() > 2, "a blank image"
+    # A pip user's start: the examples copied out of the installed package, a copied scene rendered there.
+    _run([bin_ / "sintesis", "examples", work / "mine"], cwd=work, env=env)
+    assert (work / "mine" / "notebooks" / "01-transforms-and-camera.ipynb").is_file()
+    _run([bin_ / "sintesis", "render", "crane.toml", "-o", work / "crane.png", "--size", "80x60"],
+         cwd=work / "mine" / "scenes", env=env)
+    assert np.asarray(read_image(work / "crane.png"))[..., :3].std() > 2, "a blank image"
     listed = _run([bin_ / "sintesis", "gallery", "--list"], cwd=work, env=env).stdout
     from sintesis.gallery import entries
     missing = [e.id for e in entries() if e.id not in listed]

@@ -15,3 +15,30 @@ def size(text: str) -> tuple[int, int]:
     if not (1 <= w <= 16384 and 1 <= h <= 16384):
         raise argparse.ArgumentTypeError(f"size {w}x{h}: each side must be 1..16384")
     return w, h
+
+
+class HelpFormatter(argparse.HelpFormatter):
+    """argparse's help, with text that has its own line breaks (the examples, a long epilog) kept as written;
+    a one-paragraph description is wrapped to the terminal as usual."""
+
+    def _fill_text(self, text, width, indent):
+        if "\n" in text:
+            return "".join(indent + line for line in text.splitlines(keepends=True))
+        return super()._fill_text(text, width, indent)
+
+
+def examples(*lines: str) -> dict:
+    """``add_parser`` keywords that end a subcommand's ``--help`` with example command lines.
+
+    ``sub.add_parser("info", help=…, **examples("sintesis info", "sintesis info --samples 8"))``; a line
+    ``"# text"`` is a comment above the next command.
+    """
+    body = "\n".join(f"  {line}" for line in lines)
+    return {"epilog": f"examples:\n{body}", "formatter_class": HelpFormatter}
+
+
+def with_examples(text: str, *lines: str) -> dict:
+    """As :func:`examples`, after an epilog ``text`` of the subcommand's own."""
+    kw = examples(*lines)
+    kw["epilog"] = f"{text.rstrip()}\n\n{kw['epilog']}"
+    return kw

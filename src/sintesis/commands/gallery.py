@@ -15,7 +15,11 @@ from pathlib import Path
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("gallery", help="render every figure, listing and exercise to PNG + index.html")
+    from ._args import examples
+    p = sub.add_parser("gallery", help="render every figure, listing and exercise to PNG + index.html",
+                       **examples("sintesis gallery -o gallery/        # then open gallery/index.html",
+                                  "sintesis gallery --list",
+                                  "sintesis gallery --only 'figure-5.*' -o gallery/"))
     p.add_argument("-o", "--output", type=Path, default=Path("gallery"), help="output folder (default gallery/)")
     p.add_argument("--only", default="*", help="glob of entry ids to render (default all)")
     p.add_argument("--list", action="store_true", help="list the entries and exit")

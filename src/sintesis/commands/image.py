@@ -21,6 +21,35 @@ from pathlib import Path
 VIDEO_SUFFIXES = (".mp4", ".mov", ".mkv", ".avi", ".webm", ".m4v")
 
 
+EXAMPLES = {  # effect → example command lines, the end of its --help
+    "brightness": ["sintesis image brightness --factor 1.6 in.png -o brighter.png",
+                   "sintesis image brightness --factor 0.5 in.png -o darker.png"],
+    "negative": ["sintesis image negative in.png -o negative.png"],
+    "grayscale": ["sintesis image grayscale in.png -o grey.png",
+                  "sintesis image grayscale --weights rec709 in.png -o luma.png"],
+    "blend": ["sintesis image blend --alpha 0.33 a.png b.png -o mix.png"],
+    "difference": ["sintesis image difference a.png b.png -o diff.png"],
+    "convolve": ["sintesis image convolve --preset edges in.png -o edges.png",
+                 "sintesis image convolve --kernel '1,2,1;2,4,2;1,2,1' --normalize in.png -o blur.png",
+                 "sintesis image convolve --preset sharpen --wrap mirror in.png -o sharp.png"],
+    "flip": ["sintesis image flip --horizontal in.png -o mirrored.png",
+             "sintesis image flip --vertical in.png -o upside_down.png"],
+    "scale": ["sintesis image scale --factor 0.5 in.png -o half.png"],
+    "swirl": ["sintesis image swirl --angle 90 in.png -o swirl.png          # degrees",
+              "sintesis image swirl --angle 270 --radius 0.3 --center 0.4,0.6 in.png -o swirl.png"],
+    "warp": ["sintesis image warp in.png -o ripple.png",
+             "sintesis image warp --grid 4x4 --displace offsets.txt in.png -o warped.png"],
+    "morph": ["sintesis image morph a.png b.png --frames 30 -o morph.mp4",
+              "sintesis image morph a.png b.png --pairs points.txt -o frames/%04d.png"],
+    "fxaa": ["sintesis image fxaa render.png -o smooth.png"],
+    "shader": ["sintesis image shader book:listing-9.1 in.png -o out.png",
+               "sintesis image shader book:listing-9.2 a.png b.png -o out.png --set alfa=0.33",
+               "sintesis image shader my_effect.frag in.png -o out.png --set strength=2"],
+    "chain": ["sintesis image chain in.png -o out.png grayscale convolve:edges brightness:1.6",
+              "sintesis image chain in.png -o out.png swirl:90:0.4 fxaa        # swirl in degrees"],
+}
+
+
 def _io(p, inputs: int = 1) -> None:
     if inputs == 1:
         p.add_argument("input", help="image file (PNG, JPEG, …)")
@@ -33,8 +62,10 @@ def _io(p, inputs: int = 1) -> None:
 
 
 def add_parser(sub) -> None:
+    from ._args import examples
     p = sub.add_parser("image", help="image processing on the GPU: effects, convolution, warps, morphs (chapter 9)",
-                       description="Image processing on the GPU with fragment shaders (chapter 9).")
+                       description="Image processing on the GPU with fragment shaders (chapter 9).",
+                       **examples(EXAMPLES["convolve"][0], EXAMPLES["chain"][0], EXAMPLES["morph"][0]))
     effects = p.add_subparsers(dest="effect", metavar="EFFECT", parser_class=type(p))
     p.set_defaults(func=run, effect=None)
 
@@ -134,6 +165,11 @@ def add_parser(sub) -> None:
     e.add_argument("-o", "--output", required=True, help="output image file")
     e.add_argument("steps", nargs="+", metavar="STEP", help="effects in order")
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+
+    for name, parser in effects.choices.items():
+        lines = EXAMPLES[{"greyscale": "grayscale"}.get(name, name)]
+        kw = examples(*lines)
+        parser.epilog, parser.formatter_class = kw["epilog"], kw["formatter_class"]
 
 
 def _center(text: str) -> tuple[float, float]:

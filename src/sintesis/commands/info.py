@@ -4,7 +4,9 @@ from __future__ import annotations
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("info", help="print GL vendor, renderer, versions, backend and limits")
+    from ._args import examples
+    p = sub.add_parser("info", help="print GL vendor, renderer, versions, backend and limits",
+                       **examples("sintesis info", "sintesis info --samples 16   # how many MSAA samples this driver gives"))
     p.add_argument("--samples", type=int, default=4, help="multisample count to request as a probe (default 4)")
     p.set_defaults(func=run)
 

@@ -6,9 +6,14 @@ from pathlib import Path
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("mesh", help="inspect mesh files")
+    from ._args import examples
+    p = sub.add_parser("mesh", help="inspect mesh files",
+                       **examples("sintesis mesh info model.obj", "sintesis mesh info teapot --strips"))
     msub = p.add_subparsers(dest="mesh_command", metavar="ACTION", required=True)
-    info = msub.add_parser("info", help="vertex/triangle counts, winding consistency, closed or not")
+    info = msub.add_parser("info", help="vertex/triangle counts, winding consistency, closed or not",
+                           **examples("sintesis mesh info model.obj",
+                                      "sintesis mesh info meshes/cube.obj --strips   # Exercise 2.2",
+                                      "sintesis mesh info sphere                     # a built-in primitive"))
     info.add_argument("file", type=Path, help="mesh file (OBJ, STL, PLY, OFF, glTF, …) or a primitive name")
     info.add_argument("--strips", action="store_true", help="also stripify and report the number of strips")
     p.set_defaults(func=run)

@@ -8,8 +8,11 @@ from ._args import size
 
 
 def add_parser(sub) -> None:
+    from ._args import examples
     p = sub.add_parser("pick", help="print the name of the object under pixel X Y (origin top-left); "
-                                    "exit 1 when there is none")
+                                    "exit 1 when there is none",
+                       **examples("sintesis pick picking.toml 400 300",
+                                  "sintesis pick crane.toml 120 80 --size 320x240 --details"))
     p.add_argument("scene", type=Path, help="scene file (TOML)")
     p.add_argument("x", type=float, help="column, 0 at the left")
     p.add_argument("y", type=float, help="row, 0 at the top")

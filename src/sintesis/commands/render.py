@@ -42,9 +42,14 @@ one still image: not with --frames.
 
 
 def add_parser(sub) -> None:
+    from ._args import with_examples
     p = sub.add_parser("render", help="render a scene file to PNG (or .jpg, .rgb), or frames to a video / sequence",
-                       epilog=WATCH_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("scene", type=Path, help="scene file (TOML)")
+                       **with_examples(WATCH_HELP,
+                                       "sintesis render crane.toml -o crane.png --set crane.turn=30",
+                                       "sintesis render model.obj -o model.png     # a mesh file: default light and camera",
+                                       "sintesis render anim_crane.toml --frames 0:96 --fps 24 -o crane.mp4"))
+    p.add_argument("scene", type=Path, help="scene file (TOML), or a mesh file (OBJ, STL, PLY, OFF, glTF, …) for a "
+                                            "quick look: a default light, material and a camera that frames it")
     p.add_argument("-o", "--output", type=Path, required=True,
                    help="output image file; with --frames a video (.mp4 .webm .mkv .mov .avi .gif) "
                         "or an image sequence such as frames/%%04d.png")
@@ -95,8 +100,8 @@ def _probe_samples(requested: int | None) -> str | None:
 def _single(args) -> int:
     from ..images import write_image
     from ..render import Renderer
-    from ..scene import load_scene
-    scene = load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+    from ..scene.mesh_scene import load_any
+    scene = load_any(args.scene, args.set, allow_outside=args.allow_outside)
     w, h = args.size or scene.size
     with Renderer(w, h, scene.samples if args.samples is None else args.samples) as r:
         note("render", r.target.samples_note)  # fewer samples than asked: said, and the render goes on
@@ -114,12 +119,12 @@ def _render_once(args, watcher) -> None:
     import time
     from ..images import write_image
     from ..render import render_scene
-    from ..scene import load_scene
+    from ..scene.mesh_scene import load_any
     from ..watch import watched_files
     t0 = time.perf_counter()
     scene_file = args.scene.resolve()
     try:
-        scene = load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+        scene = load_any(args.scene, args.set, allow_outside=args.allow_outside)
     except Exception as exc:  # reported, and the watch goes on
         # What the broken scene would read is unknown: keep watching what it read before, and its
         # folder, so that adding a missing file (not only editing a known one) renders again.
@@ -216,6 +221,10 @@ def run(args) -> int:
             raise ParameterError(f"{args.output}: a video needs --frames A:B (and --fps)")
         return _single(args)
 
+    from ..scene.mesh_scene import is_mesh_file
+    if is_mesh_file(args.scene):
+        raise ParameterError(f"{args.scene}: a mesh file renders one image; for --frames write a scene file "
+                             f"that loads it (mesh = \"{args.scene.name}\")")
     from ..animation.clock import FrameRange, check_fps
     from ..animation.frames import FrameJob, render_frames
     from ..animation.video import output_kind

@@ -8,9 +8,14 @@ from ._args import size
 
 
 def add_parser(sub) -> None:
+    from ._args import examples
     p = sub.add_parser("view", help="open a scene file in an interactive window (F1 in the window lists the keys); "
-                                    "it reloads when the scene or a file it reads is saved")
-    p.add_argument("scene", type=Path, help="scene file (TOML)")
+                                    "it reloads when the scene or a file it reads is saved",
+                       **examples("sintesis view crane.toml",
+                                  "sintesis view model.obj                 # a mesh file: default light and camera",
+                                  "sintesis view crane.toml --set crane.turn=90 --size 1024x768"))
+    p.add_argument("scene", type=Path, help="scene file (TOML), or a mesh file (OBJ, STL, PLY, OFF, glTF, …) for a "
+                                            "quick look: a default light, material and a camera that frames it")
     p.add_argument("--size", type=size, help="window WIDTHxHEIGHT (default: the scene's [render] size)")
     p.add_argument("--samples", type=int, help="multisample count (default: the scene's)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
@@ -28,10 +33,10 @@ def run(args) -> int:
     from ..app.viewer import Viewer
     from ..app.window import Window
     from ..errors import ParameterError
-    from ..scene import load_scene
+    from ..scene.mesh_scene import load_any
 
     def load():
-        return load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+        return load_any(args.scene, args.set, allow_outside=args.allow_outside)
 
     def err(line: str) -> None:
         print(f"sintesis view: error: {line}", file=sys.stderr, flush=True)
