@@ -286,18 +286,78 @@ def _cli_parsers():
     return list(walk(parser, "sintesis"))
 
 
+def _cli_options(p) -> list[str]:
+    """A subcommand's arguments as a Markdown table: the argument as typed, and what it does."""
+    import argparse
+    rows = []
+    for a in p._actions:
+        if a.help == argparse.SUPPRESS or isinstance(a, (argparse._HelpAction, argparse._SubParsersAction)):
+            continue
+        if a.option_strings:
+            flags = ", ".join(a.option_strings)
+            takes = a.nargs != 0 and not isinstance(a, (argparse._StoreTrueAction, argparse._StoreFalseAction,
+                                                        argparse._VersionAction))
+            metavar = a.metavar or (a.dest.upper() if takes else "")
+            if a.choices and not a.metavar:
+                metavar = "{" + ",".join(map(str, a.choices)) + "}"
+            arg = f"`{flags} {metavar}`" if takes else f"`{flags}`"
+        else:
+            arg = f"`{a.metavar or a.dest}`"
+        text = (a.help or "").replace("%%", "%").replace("|", "\\|")
+        if "%(default)" in text:
+            text = text.replace("%(default)s", str(a.default))
+        if a.required and a.option_strings:
+            text = f"**required**; {text}"
+        rows.append(f"| {arg} | {text} |")
+    return ["| Argument | What it does |", "|---|---|", *rows] if rows else []
+
+
+def _cli_section(name: str, p, summary: str) -> list[str]:
+    import re
+    lines = [f"## `{name}`", ""]
+    if summary:
+        lines += [summary[0].upper() + summary[1:] + ("" if summary.endswith(".") else "."), ""]
+    if p.description and p.description != summary:
+        lines += [p.description, ""]
+    lines += ["```text", p.format_usage().rstrip(), "```", ""]  # wrapped by argparse at 100 columns
+    lines += _cli_options(p) + [""]
+    epilog = p.epilog or ""
+    text, _, examples = epilog.rpartition("examples:\n") if "examples:\n" in epilog else (epilog, "", "")
+    if text.strip():
+        lines += ["```text", text.strip(), "```", ""]
+    if examples.strip():
+        lines += ["Examples:", "", "```sh", *[re.sub(r"^  ", "", l) for l in examples.splitlines()], "```", ""]
+    return lines
+
+
 def cli_page() -> str:
+    import argparse
     from sintesis.cli import COMMANDS
     lines = ["# Command line", "",
-             "Generated from the CLI's own parser (`sintesis.cli.build_parser()`) at every docs build.",
-             "Errors a user can cause print one line on stderr and exit with status 2.", ""]
+             "Generated from the CLI's own parser (`sintesis.cli.build_parser()`) at every docs build: each "
+             "command's purpose, its usage, a table of its arguments and examples to copy. "
+             "`sintesis COMMAND --help` prints the same in a terminal.", "",
+             "Errors a user can cause print one line on stderr and exit with status 2 (an interrupt: 130). "
+             "Commands that take more than about a second show a progress bar when stderr is a terminal, "
+             "and each prints one summary line on success.", ""]
     parsers = _cli_parsers()
     found = {n.split()[1] for n, _ in parsers if len(n.split()) > 1}
     for cmd in COMMANDS:
         if cmd not in found:
             log.warning(f"sintesis {cmd}: listed in sintesis.cli.COMMANDS but its module did not load")
+    summaries = {}
     for name, p in parsers:
-        lines += [f"## `{name}`", "", "```text", p.format_help().rstrip(), "```", ""]
+        for a in p._actions:
+            if isinstance(a, argparse._SubParsersAction):
+                for choice in a._choices_actions:
+                    summaries[f"{name} {choice.dest}"] = choice.help or ""
+    lines += ["| Command | What it does |", "|---|---|"]
+    for name, _ in parsers[1:]:
+        if len(name.split()) == 2:
+            lines.append(f"| [`{name}`](#{name.replace(' ', '-')}) | {summaries.get(name, '')} |")
+    lines.append("")
+    for name, p in parsers[1:]:
+        lines += _cli_section(name, p, summaries.get(name, ""))
     return "\n".join(lines)
 
 

@@ -32,7 +32,11 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
-    parser = _Parser(prog="sintesis", description="Image synthesis and animation on the programmable OpenGL pipeline.")
+    from .commands._args import examples
+    parser = _Parser(prog="sintesis", description="Image synthesis and animation on the programmable OpenGL pipeline.",
+                     **examples("sintesis examples sintesis-examples   # the example scenes, to start from",
+                                "sintesis render crane.toml -o crane.png --set crane.turn=30",
+                                "sintesis COMMAND --help               # each command's options and examples"))
     from . import __version__
     parser.add_argument("--version", action="version", version=f"sintesis {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)

@@ -284,3 +284,57 @@ def test_a_mesh_file_takes_set_and_refuses_frames(run_cli, tmp_path):
     assert tuple(img[0, 0, :3]) == (0, 0, 0) and img[24, 32, :3].astype(int).sum() > 150  # a smooth lit ball
     code, _, err = run_cli("render", tmp_path / "ball.obj", "-o", tmp_path / "f%02d.png", "--frames", "0:2")
     assert code == 2 and "a mesh file renders one image" in err
+
+
+# --------------------------------------------------------------------------- help
+
+def _parsers():
+    import argparse
+
+    from sintesis.cli import build_parser
+
+    def walk(p, name):
+        yield name, p
+        for a in p._actions:
+            if isinstance(a, argparse._SubParsersAction):
+                for sub, sp in a.choices.items():
+                    yield from walk(sp, f"{name} {sub}")
+    return list(walk(build_parser(), "sintesis"))[1:]
+
+
+def test_every_subcommand_help_ends_with_example_command_lines(monkeypatch):
+    from sintesis.cli import COMMANDS
+    monkeypatch.setenv("COLUMNS", "100")
+    parsers = _parsers()
+    assert {n.split()[1] for n, _ in parsers} == set(COMMANDS)
+    for name, p in parsers:
+        text = p.format_help().rstrip()
+        tail = text.rsplit("examples:\n", 1)
+        assert len(tail) == 2, f"{name}: no examples at the end of --help"
+        lines = tail[1].splitlines()
+        assert 1 <= len(lines) <= 3 and all(l.startswith("  sintesis ") or l.startswith("  cd ") for l in lines), \
+            (name, lines)
+        # Each example runs the command it documents (an effect's examples use that effect).
+        command = " ".join(name.replace("greyscale", "grayscale").split()[:3])  # an alias shows its effect's
+        assert any(command in l for l in lines), (name, lines)
+        # Wrapped prose stays inside the terminal; only the example lines may be longer.
+        head = tail[0]
+        assert max(len(l) for l in head.splitlines()) <= 100, name
+
+
+def test_examples_in_the_help_parse(monkeypatch):
+    """Every example command line is accepted by the parser (the files need not exist)."""
+    import shlex
+
+    from sintesis.cli import build_parser
+    for name, p in _parsers():
+        for line in p.format_help().rsplit("examples:\n", 1)[1].splitlines():
+            cmd = line.split("#")[0].split("&&")[-1].strip()
+            if not cmd.startswith("sintesis "):
+                continue
+            argv = shlex.split(cmd)[1:]
+            try:
+                args = build_parser(argv[0]).parse_args(argv)
+            except SystemExit as exc:  # pragma: no cover - the message says which
+                raise AssertionError(f"{name}: example {cmd!r} does not parse") from exc
+            assert hasattr(args, "func"), cmd
