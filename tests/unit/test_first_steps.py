@@ -338,3 +338,29 @@ def test_examples_in_the_help_parse(monkeypatch):
             except SystemExit as exc:  # pragma: no cover - the message says which
                 raise AssertionError(f"{name}: example {cmd!r} does not parse") from exc
             assert hasattr(args, "func"), cmd
+
+
+# --------------------------------------------------------------------------- primitive keywords
+
+def test_primitives_share_their_keyword_names_and_an_unknown_one_lists_them(tmp_path):
+    from sintesis.errors import MeshError
+    from sintesis.geometry import make_primitive
+    from sintesis.geometry.primitives import primitive_keywords
+    for name in ("sphere", "torus", "cylinder", "cone"):
+        assert "segments" in primitive_keywords(name), name
+    for name in ("sphere", "torus"):
+        assert "rings" in primitive_keywords(name), name
+    for name in ("plane", "teapot"):
+        assert "divisions" in primitive_keywords(name), name
+    # The torus's rings go around the tube: (segments + 1) × (rings + 1) vertices, as a sphere's grid.
+    assert make_primitive("torus", segments=8, rings=5).vertex_count == 9 * 6
+    assert make_primitive("sphere", segments=8, rings=5).vertex_count == 9 * 6
+    assert make_primitive("torus", segments=8, sides=5).vertex_count == 9 * 6  # the older name still works
+    with pytest.raises(MeshError, match=r"unknown keyword 'segmets' \(did you mean 'segments'\?\) "
+                                        r"\(it takes radius, segments, rings\)"):
+        make_primitive("sphere", segmets=3)
+    scene = tmp_path / "s.toml"
+    scene.write_text("[[objects]]\nmesh = { primitive = 'teapot', segments = 4 }\n")
+    with pytest.raises(SceneError, match=r"objects\[0\].*'teapot': unknown keyword 'segments' "
+                                         r"\(it takes divisions, size, weld\)"):
+        load_scene(scene)

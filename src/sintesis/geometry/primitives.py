@@ -65,9 +65,16 @@ def sphere(radius: float = 1.0, segments: int = 32, rings: int = 16) -> Mesh:
     return Mesh({"position": n * radius, "normal": n, "texcoord": uv}, _grid_indices(rings, segments), name="sphere")
 
 
-def torus(radius: float = 1.0, tube: float = 0.3, segments: int = 48, sides: int = 16) -> Mesh:
-    """Torus around Y: ``radius`` to the tube's centre, ``tube`` its radius."""
-    _check("torus", segments=(segments, 3), sides=(sides, 3))
+def torus(radius: float = 1.0, tube: float = 0.3, segments: int = 48, rings: int = 16, *,
+          sides: int | None = None) -> Mesh:
+    """Torus around Y: ``radius`` to the tube's centre, ``tube`` its radius; ``segments`` around Y (as a
+    sphere's), ``rings`` around the tube (``sides``, the older name, is the same)."""
+    if sides is not None:
+        if rings != 16 and rings != sides:
+            raise MeshError(f"torus: rings={rings} and sides={sides} are the same count (sides is its older name)")
+        rings = sides
+    sides = rings
+    _check("torus", segments=(segments, 3), rings=(sides, 3))
     if not 0 < tube < radius:
         raise MeshError(f"torus: need 0 < tube < radius, got tube={tube} radius={radius}")
     v, u = np.meshgrid(np.linspace(0, 1, sides + 1), np.linspace(0, 1, segments + 1), indexing="ij")
@@ -174,12 +181,37 @@ def is_primitive(name) -> bool:
     return name in PRIMITIVES
 
 
+def primitive_keywords(name: str) -> list[str]:
+    """The keywords a primitive takes (``["radius", "segments", "rings"]`` for the sphere), in order."""
+    import inspect
+    if name not in PRIMITIVES:
+        _load_plugins()
+    sig = inspect.signature(PRIMITIVES[name])
+    return [p.name for p in sig.parameters.values() if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)]
+
+
 def make_primitive(name: str, **params) -> Mesh:
-    """A primitive mesh by name (``cube``, ``sphere``, ``torus``, …, ``teapot``) with its parameters."""
+    """A primitive mesh by name (``cube``, ``sphere``, ``torus``, …, ``teapot``) with its parameters.
+
+    The counts have the same names on every primitive: ``segments`` around the Y axis (sphere, torus,
+    cylinder, cone), ``rings`` across them (a sphere's from pole to pole, a torus's around the tube) and
+    ``divisions`` for a grid (plane, and each teapot patch). An unknown keyword is an error that lists
+    the ones the primitive takes.
+    """
+    from ..errors import did_you_mean
     if name not in PRIMITIVES:
         _load_plugins()
     if name not in PRIMITIVES:
-        raise MeshError(f"unknown primitive {name!r}: expected one of {', '.join(sorted(PRIMITIVES))} or a mesh file path")
+        raise MeshError(f"unknown primitive {name!r}{did_you_mean(name, PRIMITIVES)}: expected one of "
+                        f"{', '.join(sorted(PRIMITIVES))} or a mesh file path")
+    import inspect
+    sig = inspect.signature(PRIMITIVES[name])
+    if not any(p.kind == p.VAR_KEYWORD for p in sig.parameters.values()):
+        known = primitive_keywords(name)
+        for key in params:
+            if key not in known:
+                raise MeshError(f"primitive {name!r}: unknown keyword {key!r}{did_you_mean(key, known)} "
+                                f"(it takes {', '.join(known) or 'none'})")
     try:
         return PRIMITIVES[name](**params)
     except TypeError as exc:
