@@ -78,7 +78,7 @@ class ViewSection(_Strict):
 
 class LightSection(_Strict):
     name: str = ""
-    type: Literal["directional", "point", "spot"] = "directional"
+    type: Literal["directional", "point", "spot"] = "directional"  # "positional" (the book's word) is read as "point"
     position: list[Number] = [0.0, 10.0, 10.0]  # numbers or expressions (animated lights, C12.1)
     direction: list[Number] = [0.0, -1.0, -1.0]
     La: Color = [0.2, 0.2, 0.2]
