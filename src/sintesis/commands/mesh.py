@@ -6,9 +6,14 @@ from pathlib import Path
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("mesh", help="inspect mesh files")
+    from ._args import examples
+    p = sub.add_parser("mesh", help="inspect mesh files",
+                       **examples("sintesis mesh info model.obj", "sintesis mesh info teapot --strips"))
     msub = p.add_subparsers(dest="mesh_command", metavar="ACTION", required=True)
-    info = msub.add_parser("info", help="vertex/triangle counts, winding consistency, closed or not")
+    info = msub.add_parser("info", help="vertex/triangle counts, winding consistency, closed or not",
+                           **examples("sintesis mesh info model.obj",
+                                      "sintesis mesh info meshes/cube.obj --strips   # Exercise 2.2",
+                                      "sintesis mesh info sphere                     # a built-in primitive"))
     info.add_argument("file", type=Path, help="mesh file (OBJ, STL, PLY, OFF, glTF, …) or a primitive name")
     info.add_argument("--strips", action="store_true", help="also stripify and report the number of strips")
     p.set_defaults(func=run)
@@ -18,17 +23,24 @@ def run(args) -> int:
     from ..geometry import make_primitive
     from ..geometry.io import load_mesh_file
     from ..geometry.primitives import is_primitive
+    from ..geometry.topology import report_lines
+    from ._progress import bar
     name = str(args.file)
-    # As a scene's ``mesh = "…"``: a built-in name (the teapot too), else a file; a bare word that is
-    # neither (no suffix, no folder, no such file) is a misspelt name, and the error lists the names.
     mf = None
-    if is_primitive(name) or not (args.file.exists() or "." in name or "/" in name):
-        mesh = make_primitive(name)
-    else:
-        mf = load_mesh_file(args.file)
-        mesh = mf.merged()
-    rep = mesh.edge_report()
-    lo, hi = mesh.bounds()
+    with bar(3, "mesh info") as progress:  # load, edges, details: seconds each on a big mesh
+        # As a scene's ``mesh = "…"``: a built-in name (the teapot too), else a file; a bare word that is
+        # neither (no suffix, no folder, no such file) is a misspelt name, and the error lists the names.
+        if is_primitive(name) or not (args.file.exists() or "." in name or "/" in name):
+            mesh = make_primitive(name)
+        else:
+            mf = load_mesh_file(args.file)
+            mesh = mf.merged()
+        progress.update(1)
+        rep = mesh.edge_report()
+        lo, hi = mesh.bounds()
+        progress.update(1)
+        details = report_lines(mesh)
+        progress.update(1)
     print(f"file            {args.file}")
     print(f"vertices        {mesh.vertex_count}")
     print(f"triangles       {mesh.triangle_count}")
@@ -36,8 +48,6 @@ def run(args) -> int:
     print(f"winding         {'consistent' if rep['consistent'] else 'INCONSISTENT'}"
           f" ({rep['inconsistent_edges']} edges traversed twice the same way)")
     # Exercise 2.1's questions, by name: which edges and triangles, which way round, where the border runs.
-    from ..geometry.topology import report_lines
-    details = report_lines(mesh)
     for label, text in details:
         if label != "border":
             print(f"{label:<16}{text}")

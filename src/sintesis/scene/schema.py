@@ -78,7 +78,7 @@ class ViewSection(_Strict):
 
 class LightSection(_Strict):
     name: str = ""
-    type: Literal["directional", "point", "spot"] = "directional"
+    type: Literal["directional", "point", "spot"] = "directional"  # "positional" (the book's word) is read as "point"
     position: list[Number] = [0.0, 10.0, 10.0]  # numbers or expressions (animated lights, C12.1)
     direction: list[Number] = [0.0, -1.0, -1.0]
     La: Color = [0.2, 0.2, 0.2]
@@ -89,6 +89,12 @@ class LightSection(_Strict):
     exponent: float = 0.0
 
     _v = field_validator("position", "direction", "La", "Ld", "Ls", "attenuation")(_fixed(3, "this key"))
+
+    @field_validator("type", mode="before")
+    @classmethod
+    def _type(cls, v):
+        from .light import LIGHT_ALIASES
+        return LIGHT_ALIASES.get(v, v) if isinstance(v, str) else v
 
     @field_validator("attenuation")
     @classmethod
