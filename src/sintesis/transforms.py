@@ -3,7 +3,8 @@
 Conventions (as in the book and GLM): column vectors, ``q = M @ p``,
 composition right to left (``M = T @ R @ S`` scales first), right-handed world,
 camera looking down −Z, clip-space depth −1..1 (GLM's ``perspectiveRH_NO``).
-Angles in radians. Every function returns a float32 (4, 4) array (the normal
+Angles in radians here (``np.radians(30)``), as the book's matrices; everywhere else a user writes
+an angle — a node's operation list, a camera's ``fovy``, a scene file — it is in degrees. Every function returns a float32 (4, 4) array (the normal
 matrix is (3, 3)); matrices are transposed once, at upload to GL.
 """
 
@@ -24,7 +25,10 @@ __all__ = [
 
 
 def _vec3(v: ArrayLike, name: str) -> np.ndarray:
-    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    try:
+        a = np.asarray(v, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name}: expected 3 finite numbers, got {v!r}") from None
     if a.shape != (3,) or not np.all(np.isfinite(a)):
         raise ParameterError(f"{name}: expected 3 finite numbers, got {v!r}")
     return a
@@ -35,16 +39,34 @@ def identity() -> np.ndarray:
     return np.eye(4, dtype=np.float32)
 
 
-def translate(t: ArrayLike) -> np.ndarray:
-    """Translation by t (eq 3.2; the book prints zeros on the diagonal, see Errata)."""
+def _components(name: str, first, rest: tuple) -> ArrayLike:
+    """``f(x, y, z)`` or ``f([x, y, z])``: the separate numbers as one vector (GLM takes both)."""
+    if not rest:
+        return first
+    if len(rest) != 2:
+        raise ParameterError(f"{name}: expected a vector or 3 numbers, got {1 + len(rest)} arguments")
+    return (first, *rest)
+
+
+def translate(t: ArrayLike, *yz: float) -> np.ndarray:
+    """Translation by t (eq 3.2; the book prints zeros on the diagonal, see Errata).
+
+    ``translate([1, 2, 3])`` and ``translate(1, 2, 3)`` are the same matrix.
+    """
     m = np.eye(4)
-    m[:3, 3] = _vec3(t, "translate")
+    m[:3, 3] = _vec3(_components("translate", t, yz), "translate")
     return m.astype(np.float32)
 
 
-def scale(s: ArrayLike) -> np.ndarray:
-    """Scale by (sx, sy, sz) (eq 3.3); a single number scales uniformly."""
-    a = np.asarray(s, dtype=np.float64).reshape(-1)
+def scale(s: ArrayLike, *yz: float) -> np.ndarray:
+    """Scale by (sx, sy, sz) (eq 3.3); a single number scales uniformly.
+
+    ``scale([2, 2, 2])``, ``scale(2, 2, 2)`` and ``scale(2)`` are the same matrix.
+    """
+    try:
+        a = np.asarray(_components("scale", s, yz), dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        raise ParameterError(f"scale: expected a number or 3 numbers, got {s!r}") from None
     if a.size == 1:
         a = np.repeat(a, 3)
     a = _vec3(a, "scale")

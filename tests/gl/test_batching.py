@@ -14,7 +14,7 @@ def grid_scene(mirror_some=False):
     cube, ball = make_primitive("cube"), make_primitive("sphere", segments=12, rings=6)
     red = Material(shading="phong", color=(0.9, 0.2, 0.1), ks=(0.5, 0.5, 0.5))
     blue = Material(shading="gouraud", color=(0.1, 0.3, 0.9))
-    flat = Material(color=(0.1, 0.8, 0.2))
+    flat = Material(color=(0.1, 0.8, 0.2), shading="unlit")
     nodes = []
     for i in range(6):
         for j in range(6):

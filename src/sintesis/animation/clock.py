@@ -80,4 +80,20 @@ class FrameRange:
         return [k / f for k in self]
 
 
-__all__ = ["FrameRange", "frame_time", "check_fps", "MAX_FRAMES"]
+def as_frame_range(frames) -> FrameRange:
+    """A :class:`FrameRange` from a count (``48``: frames 0…47), a ``range``, ``"a:b[:step]"`` or a FrameRange."""
+    if isinstance(frames, FrameRange):
+        return frames
+    if isinstance(frames, range):
+        return FrameRange(frames.start, frames.stop, frames.step)
+    if isinstance(frames, str):
+        return FrameRange.parse(frames)
+    if isinstance(frames, bool) or not isinstance(frames, int) and not hasattr(frames, "__index__"):
+        raise ParameterError(f"frames {frames!r}: expected a frame count, a range, 'a:b[:step]' or a FrameRange")
+    n = int(frames)
+    if n < 1:
+        raise ParameterError(f"frames: expected at least 1 frame, got {n}")
+    return FrameRange(0, n)
+
+
+__all__ = ["FrameRange", "frame_time", "check_fps", "as_frame_range", "MAX_FRAMES"]

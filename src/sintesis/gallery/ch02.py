@@ -120,7 +120,7 @@ def primitive_modes() -> np.ndarray:
         pts = strip if mode == "triangle_strip" else hexagon
         colors = np.linspace([0.9, 0.2, 0.1], [0.1, 0.3, 0.9], len(pts))
         mesh = Mesh({"position": pts, "color": colors}, mode=mode)
-        sc = Scene(nodes=[Node(mode, mesh, Material(double_sided=True, features={"point_size": px(8.0)}))], camera=cam)
+        sc = Scene(nodes=[Node(mode, mesh, Material(color=(1, 1, 1), shading="unlit", double_sided=True, features={"point_size": px(8.0)}))], camera=cam)
         imgs.append(render(sc, 72, 72))
         labels.append(mode)
     return tile(imgs, labels, cols=4)
@@ -180,7 +180,7 @@ def _strip_paths(mesh, strips: list[list[int]], sides: tuple[float, ...], width:
                 ribbon(mid, centre[i + 1], normal[i + 1], side)
     q = np.array(quads).reshape(-1, 3)
     idx = (np.arange(len(quads))[:, None] * 4 + [0, 1, 2, 0, 2, 3]).reshape(-1)
-    return [Node("strip paths", Mesh({"position": q}, idx), Material(color=(0, 0, 0), double_sided=True))]
+    return [Node("strip paths", Mesh({"position": q}, idx), Material(color=(0, 0, 0), shading="unlit", double_sided=True))]
 
 
 @entry("exercise-2.2-strips", "Exercise 2.2: the fewest triangle strips, one colour per strip, each with its path "
@@ -199,7 +199,7 @@ def strips() -> np.ndarray:
         cam = camera if open_top else camera.with_(target=(0.0, -0.05, 0.0),
                                                    eye=tuple(np.subtract(camera.eye, camera.target)))
         faces = Node(mesh.name, _strips_mesh(mesh, found.strips, rng),
-                     Material(shading="unlit", double_sided=open_top, wireframe=(0.5, 0.5, 0.5)))
+                     Material(color=(1, 1, 1), shading="unlit", double_sided=open_top, wireframe=(0.5, 0.5, 0.5)))
         paths = _strip_paths(mesh, found.strips, (1.0, -1.0) if open_top else (1.0,))
         img = _render(Scene(nodes=[faces, *paths], camera=cam, background=(1, 1, 1)), 150, 150)
         # A closed cube hides the corner farthest from the eye: its number is greyed.
@@ -253,7 +253,7 @@ def figure_2_1() -> np.ndarray:
     shade = Material(color=(0.3, 0.6, 0.9), shading="gouraud", ks=(0.3, 0.3, 0.3))
     cam = Camera(eye=(0.0, 2.3, 2.6), target=(0, 0, 0), fovy=45)
     light = Light(direction=(-0.5, -1.0, -0.7), La=(0.4, 0.4, 0.4))
-    quads = Scene(nodes=[Node("ball", ball, shade), Node("edges", edges, Material(color=(0.05, 0.05, 0.1)))],
+    quads = Scene(nodes=[Node("ball", ball, shade), Node("edges", edges, Material(color=(0.05, 0.05, 0.1), shading="unlit"))],
                   camera=cam, lights=[light], background=(1, 1, 1))
     tris = Scene(nodes=[Node("ball", ball, shade.with_(wireframe=(0.05, 0.05, 0.1)))], camera=cam, lights=[light],
                  background=(1, 1, 1))

@@ -65,7 +65,7 @@ def figure_4_2() -> np.ndarray:
     pairs = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]  # the 12 edges
     edges = Mesh({"position": corners * 1.003}, np.asarray(pairs, np.uint32).ravel(), mode="lines", name="edges")
     mat = Material(color=(0.85, 0.55, 0.25), shading="phong", ks=(0.2, 0.2, 0.2))
-    dark = Material(color=(0.1, 0.1, 0.1))
+    dark = Material(color=(0.1, 0.1, 0.1), shading="unlit")
     light = Light(direction=(-0.4, -0.8, -0.6), La=(0.4, 0.4, 0.4))
     eye = (1.6, 1.3, 1.9)
     images = []

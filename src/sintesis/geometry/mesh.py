@@ -179,6 +179,19 @@ class Mesh:
             flat = self._cache["flat_shaded"] = self.with_flat_normals()
         return flat
 
+    def smooth_shaded(self) -> "Mesh":
+        """This mesh with :meth:`with_smooth_normals`, made once and kept with it (itself if it has normals).
+
+        What :meth:`Scene.collect <sintesis.scene.Scene.collect>` draws a lit material's mesh without
+        normals with (a mesh built from numpy arrays), as a scene file's ``normals = "auto"`` does.
+        """
+        if self.has("normal"):
+            return self
+        smooth = self._cache.get("smooth_shaded")
+        if smooth is None:
+            smooth = self._cache["smooth_shaded"] = self.with_smooth_normals()
+        return smooth
+
     # --- topology checks (Exercise 2.1) ------------------------------------
     def _welded_triangles(self) -> np.ndarray:
         """Triangles on positions welded by value (attribute seams are not holes)."""
@@ -237,3 +250,46 @@ class Mesh:
         offs = np.cumsum([0] + [m.vertex_count for m in meshes[:-1]])
         idx = np.concatenate([m.triangles().reshape(-1) + o for m, o in zip(meshes, offs)])
         return Mesh(attrs, idx, "triangles")
+
+
+def as_mesh(obj, name: str = "") -> Mesh:
+    """A :class:`Mesh` from what the ecosystem calls a mesh; a Mesh is returned as it is.
+
+    Accepted: a ``trimesh.Trimesh`` (its UV coordinates and vertex colours kept), a
+    ``trimesh.Scene`` (its geometry placed by its graph and merged), or any object with
+    ``vertices`` (N, 3) and ``faces`` (M, 3) arrays (Open3D, PyVista's ``faces`` excepted,
+    meshio, a namespace). Normals are left out: a lit material gets smooth ones when drawn.
+    Anything else is a :class:`~sintesis.errors.MeshError` that says what is expected.
+    """
+    if isinstance(obj, Mesh):
+        return obj
+    if obj is None:
+        raise MeshError("expected a mesh (a sintesis Mesh, a trimesh.Trimesh or anything with vertices and faces), "
+                        "got None")
+    cls = type(obj)
+    if cls.__module__.startswith("trimesh") and cls.__name__ == "Scene":
+        obj = obj.to_geometry() if hasattr(obj, "to_geometry") else obj.dump(concatenate=True)
+    verts = getattr(obj, "vertices", None)
+    faces = getattr(obj, "faces", None)
+    if verts is None or faces is None:
+        raise MeshError(f"expected a mesh (a sintesis Mesh, a trimesh.Trimesh or anything with vertices and faces "
+                        f"arrays), got a {cls.__name__}")
+    try:
+        v = np.asarray(verts, dtype=np.float32)
+        f = np.asarray(faces)
+    except (TypeError, ValueError):
+        raise MeshError(f"{cls.__name__}: vertices and faces must be numeric arrays") from None
+    if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3 or not np.issubdtype(f.dtype, np.integer):
+        raise MeshError(f"{cls.__name__}: expected vertices (N, 3) and integer faces (M, 3), got {v.shape} and "
+                        f"{f.shape} {f.dtype}")
+    attrs = {"position": v}
+    visual = getattr(obj, "visual", None)
+    uv = getattr(visual, "uv", None) if visual is not None else None
+    if uv is not None and len(uv) == len(v):
+        attrs["texcoord"] = np.asarray(uv, dtype=np.float32)
+    if visual is not None and getattr(visual, "kind", None) == "vertex":
+        colors = np.asarray(visual.vertex_colors)
+        if colors.shape[:1] == (len(v),):
+            attrs["color"] = colors[:, :4].astype(np.float32) / 255.0
+    label = getattr(obj, "name", None)
+    return Mesh(attrs, f.astype(np.uint32).reshape(-1), "triangles", name or (label if isinstance(label, str) else ""))

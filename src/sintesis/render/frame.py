@@ -41,7 +41,7 @@ class Frame:
     @cached_property
     def lights(self) -> list:
         """The scene's lights at this frame's parameter values (evaluated once per frame)."""
-        return self.scene.lights_at(self.env)
+        return self.scene.lights_at(self.env, self.camera)
 
     @property
     def world_to_eye(self) -> np.ndarray:

@@ -70,7 +70,7 @@ def program_parameters(item, frame, features: list[tuple[Any, Any]],
         d.update(frame.defines)  # frame-wide: a shadow map, a mirror's clip plane
         per_fragment = frame.per_fragment and shading == "gouraud"
         # The number of lights and their types fixed at compile time: the loop of eq 5.7 unrolls.
-        lights = frame.scene.lights[:MAX_LIGHTS]
+        lights = frame.lights[:MAX_LIGHTS]
         d.setdefault("LIGHT_COUNT", len(lights))
         if lights:
             d.setdefault("LIGHT_TYPES", ", ".join(str(LIGHT_TYPE_CODES[l.type]) for l in lights))

@@ -20,6 +20,8 @@ and never names one.
 
 from __future__ import annotations
 
+import math
+import threading
 import weakref
 from typing import Any, Mapping, Sequence
 
@@ -52,19 +54,46 @@ def _default_techniques() -> tuple:
     return TECHNIQUES
 
 
+def check_size(width: Any, height: Any, what: str = "image size") -> tuple[int, int]:
+    """``(width, height)`` as two positive integers, or a :class:`ParameterError` saying what was given."""
+    out = []
+    for v in (width, height):
+        ok = not isinstance(v, bool) and isinstance(v, (int, float, np.integer, np.floating)) and \
+            math.isfinite(v) and v == int(v) and v >= 1
+        if not ok:
+            raise ParameterError(f"{what}: expected two positive whole numbers of pixels, got {width!r}x{height!r}")
+        out.append(int(v))
+    return out[0], out[1]
+
+
+def _check_samples(samples: Any) -> int:
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 0:
+        raise ParameterError(f"samples: expected a whole number ≥ 0 (0 = no multisampling), got {samples!r}")
+    return int(samples)
+
+
 class Renderer:
     """Draws scenes offscreen and returns images.
 
     Parameters
     ----------
-    width, height : image size in pixels.
+    width, height : image size in pixels (positive whole numbers).
     samples : multisample count requested (0 = off); :attr:`samples` is what was obtained.
     techniques : the techniques the renderer runs (:data:`sintesis.passes.TECHNIQUES` by default),
         in order within each stage.
+
+    Threads: a renderer (like its OpenGL context) belongs to the thread that made it. Using it
+    from another thread raises a :class:`~sintesis.errors.ContextError`; make one renderer per
+    thread, or hand frames to one thread that draws them all. After :meth:`release` (or the end
+    of a ``with`` block) it cannot draw again.
     """
 
     def __init__(self, width: int = 800, height: int = 600, samples: int = 0,
                  ctx: Context | None = None, techniques: Sequence | None = None):
+        self._released = True  # until it is whole: release() of a half-made renderer does nothing
+        width, height = check_size(width, height, "Renderer size")
+        samples = _check_samples(samples)
+        self._thread = threading.get_ident()
         self.ctx = ctx or get_context()
         self.techniques = tuple(_default_techniques() if techniques is None else techniques)
         self._stages = {s: tuple(t for t in self.techniques if t.stage == s) for s in stages.STAGES}
@@ -82,6 +111,18 @@ class Renderer:
         self._sorted: "weakref.WeakKeyDictionary[Scene, tuple]" = weakref.WeakKeyDictionary()
         self._released = False
 
+    def _check_usable(self, scene: Any = False) -> None:
+        """A released renderer, another thread, or a scene that is not a Scene: one line each."""
+        if self._released:
+            raise ContextError("this Renderer was released (release() or the end of its with block); "
+                               "make a new Renderer")
+        if threading.get_ident() != self._thread:
+            raise ContextError("a Renderer is used from the thread that made it (its OpenGL context is that "
+                               "thread's); make one Renderer per thread")
+        if scene is not False and not isinstance(scene, Scene):
+            raise ParameterError(f"render: expected a sintesis Scene (sintesis.load_scene(path) or Scene(...)), "
+                                 f"got {'None' if scene is None else type(scene).__name__}")
+
     # --- lifetime ----------------------------------------------------------
     @property
     def size(self) -> tuple[int, int]:
@@ -92,7 +133,10 @@ class Renderer:
         return self.target.samples
 
     def resize(self, width: int, height: int, samples: int | None = None) -> None:
-        s = self.target.requested_samples if samples is None else samples
+        """Draw at another size (and sample count) from now on."""
+        self._check_usable()
+        width, height = check_size(width, height, "Renderer.resize")
+        s = self.target.requested_samples if samples is None else _check_samples(samples)
         if (width, height) == self.target.size and s == self.target.requested_samples:
             return
         self.target.release()
@@ -106,6 +150,7 @@ class Renderer:
         return st
 
     def release(self) -> None:
+        """Free the renderer's GPU objects; it cannot draw afterwards. Releasing twice does nothing."""
         if self._released:
             return
         self._released = True
@@ -136,6 +181,7 @@ class Renderer:
         ``copy=False``: a view of the renderer's readback buffer, overwritten by the next
         frame, instead of a fresh array (see :meth:`RenderTarget.read`).
         """
+        self._check_usable(scene)
         try:
             self.draw(scene, time, overrides, camera)
             post = [t for t in self._stages[stages.POST] if t.active(scene)]
@@ -160,6 +206,7 @@ class Renderer:
     def draw(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
              camera: Camera | None = None, target: RenderTarget | None = None) -> list[Frame]:
         """Draw into ``target`` (the renderer's own by default) without reading back; return the frames drawn."""
+        self._check_usable(scene)
         target = target or self.target
         frames = self.frames(scene, time, overrides, camera, target)
         target.clear(tuple(scene.background) + (1.0,))
@@ -362,9 +409,15 @@ def driver_message(exc: Exception) -> str:
 
 def render_scene(scene: Scene, width: int | None = None, height: int | None = None, samples: int | None = None,
                  time: float = 0.0, overrides: Mapping[str, float] | None = None) -> np.ndarray:
-    """One image of a scene at its own size (or the one given)."""
-    w, h = width or scene.size[0], height or scene.size[1]
-    if w < 1 or h < 1:
-        raise ParameterError(f"image size must be positive, got {w}x{h}")
+    """One image of a scene, RGBA uint8 (height, width, 4): at the scene's own ``size``, or the one given.
+
+    A new :class:`Renderer` is made and released; to draw many images, keep one ``Renderer``.
+    """
+    if not isinstance(scene, Scene):
+        raise ParameterError(f"render_scene: expected a sintesis Scene, got "
+                             f"{'None' if scene is None else type(scene).__name__}")
+    w = scene.size[0] if width is None else width
+    h = scene.size[1] if height is None else height
+    w, h = check_size(w, h, "render_scene size")
     with Renderer(w, h, scene.samples if samples is None else samples) as r:
         return r.render(scene, time=time, overrides=overrides)

@@ -3,6 +3,16 @@
 ``shading`` picks the program: ``"unlit"`` (flat colour, chapters 1–4),
 ``"flat"`` (face normals), ``"gouraud"`` (Listing 5.2, lighting per vertex) or
 ``"phong"`` (Listing 5.3, per fragment).
+
+A ``Material(...)`` means what a scene file's ``material = { ... }`` table
+means: Phong shading unless ``shading`` says otherwise, ``kd`` defaulting to
+``color`` and ``ka`` to 0.2·``color``. (A scene-file object with only a
+``color`` and no ``material`` is drawn unlit: in Python that is
+``Material(color=..., shading="unlit")``.) ``Material()`` is a light grey
+(:data:`DEFAULT_COLOR`), lit, so it shows against the white background.
+Colours are 3 numbers in [0, 1], one number (a grey), or a CSS/Matplotlib
+colour name (``"red"``, ``"#ff8000"``, ``"tab:blue"`` when Matplotlib is
+installed).
 """
 
 from __future__ import annotations
@@ -41,25 +51,66 @@ _ALIASES = {"esmeralda": "emerald", "obsidiana": "obsidian", "perla": "pearl", "
             "plastico": "plastic", "plástico": "plastic", "goma": "rubber"}
 
 
+DEFAULT_COLOR = (0.8, 0.8, 0.8)  # Material()'s colour: a light grey, lit (not the white background)
+
+
+def color_name(text: str, what: str = "color") -> tuple[float, float, float]:
+    """A CSS colour name or ``#rrggbb`` as RGB in [0, 1] (Matplotlib's names too when it is installed)."""
+    try:
+        import matplotlib.colors as mcolors
+    except ImportError:
+        mcolors = None
+    if mcolors is not None:
+        try:
+            return tuple(float(c) for c in mcolors.to_rgb(text))
+        except ValueError:
+            pass
+    from PIL import ImageColor
+    try:
+        rgb = ImageColor.getrgb(text)
+    except ValueError:
+        raise ParameterError(f"{what}: unknown colour name {text!r}; expected a CSS colour name such as 'red', "
+                             f"'#ff8000' or 3 numbers in [0, 1]") from None
+    return tuple(c / 255.0 for c in rgb[:3])
+
+
 def _rgb(v, name: str) -> tuple[float, float, float]:
-    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    if isinstance(v, str):
+        return color_name(v, name)
+    try:
+        a = np.asarray(v, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        a = np.empty(0)
     if a.size == 1:
         a = np.repeat(a, 3)
     if a.size not in (3, 4) or not np.all(np.isfinite(a)):
-        raise ParameterError(f"{name}: expected an RGB colour of 3 numbers, got {v!r}")
+        raise ParameterError(f"{name}: expected an RGB colour of 3 numbers (or a colour name), got {v!r}")
     return tuple(float(x) for x in a[:3])
 
 
 @dataclass
 class Material(Tracked):
-    """Surface description. ``color`` is the unlit colour (and the default kd).
+    """How a surface is shaded: the same keys, and the same meaning, as a scene file's ``material`` table.
 
     Phong terms follow eq 5.1–5.7: ambient ka·La, diffuse kd·Ld·(N·L),
-    specular ks·Ls·(R·V)^shininess.
+    specular ks·Ls·(R·V)^shininess. ``shading`` is ``"phong"`` by default, as in
+    a scene file's material table; ``"unlit"`` draws ``color`` as it is.
+
+    Parameters
+    ----------
+    color : the surface colour: the unlit colour, and the default ``kd`` (and 0.2× it the default ``ka``).
+        3 numbers in [0, 1], one number (a grey) or a colour name (``"red"``, ``"#ff8000"``).
+    shading : ``"unlit"``, ``"flat"``, ``"gouraud"`` or ``"phong"`` (the default).
+    ka, kd, ks : the ambient, diffuse and specular coefficients (RGB).
+    shininess : the specular exponent α.
+    alpha : opacity in [0, 1] (chapter 7).
+    textures : :class:`~sintesis.textures.Texture2D` objects, numpy arrays, Pillow images or image paths
+        (chapter 6).
+    features : technique options by scene-file key (``{"lattice": {"repeat": [8, 8]}}``).
     """
 
-    color: tuple[float, float, float] = (1.0, 1.0, 1.0)
-    shading: str = "unlit"
+    color: tuple[float, float, float] = DEFAULT_COLOR
+    shading: str = "phong"
     ka: tuple[float, float, float] | None = None
     kd: tuple[float, float, float] | None = None
     ks: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -76,6 +127,10 @@ class Material(Tracked):
     def __post_init__(self):
         if self.shading not in SHADINGS:
             raise ParameterError(f"shading {self.shading!r}: expected one of {', '.join(SHADINGS)}")
+        for k in ("alpha", "shininess"):
+            v = getattr(self, k)
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+                raise ParameterError(f"material {k}: expected a number, got {v!r}")
         self.color = _rgb(self.color, "color")
         self.ka = _rgb(self.ka, "ka") if self.ka is not None else tuple(0.2 * c for c in self.color)
         self.kd = _rgb(self.kd, "kd") if self.kd is not None else self.color
@@ -96,13 +151,28 @@ class Material(Tracked):
 
     @property
     def transparent(self) -> bool:
+        """Whether ``alpha`` < 1 (drawn after the opaque objects, chapter 7)."""
         return self.alpha < 1.0
 
     @property
     def lit(self) -> bool:
+        """Whether the lights shade it (every shading but ``"unlit"``)."""
         return self.shading != "unlit"
 
-    def with_(self, **changes) -> "Material":
+    def with_(self, **changes: Any) -> "Material":
+        """A copy with some fields changed: ``ruby.with_(alpha=0.5)`` (the copy is checked as a new one).
+
+        As in a scene file's material table, a new ``color`` also sets ``kd`` and ``ka``
+        (0.2·``color``) unless they are given too.
+        """
+        unknown = set(changes) - set(self.__dataclass_fields__)
+        if unknown:
+            raise ParameterError(f"Material.with_: unknown field {sorted(unknown)[0]!r}; expected one of "
+                                 f"{', '.join(f for f in self.__dataclass_fields__)}")
+        if "color" in changes:
+            c = _rgb(changes["color"], "color")
+            changes.setdefault("kd", c)
+            changes.setdefault("ka", tuple(0.2 * x for x in c))
         return replace(self, **changes)
 
     @classmethod
@@ -135,4 +205,5 @@ class Features(TrackedDict):
 
 
 def is_material_name(name: str) -> bool:
+    """Whether ``name`` is one of Table 5.1's materials (English or the book's Spanish names)."""
     return _ALIASES.get(name.lower(), name.lower()) in _TABLE_5_1

@@ -3,25 +3,83 @@
 A node's transform is either a fixed 4×4 matrix or a list of operations
 ``[("translate", [x, y, z]), ("rotate", [deg, ax, ay, az]), ...]`` whose
 arguments may be expression strings (``"crane.turn"``, ``"time * 30"``),
-evaluated each frame. The list multiplies left to right, as the book writes
+evaluated each frame. The scene file's form, a list of one-key tables
+``[{"translate": [1, 0, 0]}, {"rotate_y": 30}]``, is accepted too. Angles are
+in **degrees**, as in scene files (only :mod:`sintesis.transforms`, the book's
+matrices, takes radians). The list multiplies left to right, as the book writes
 ``M = T·R·S``: the last operation is applied to the vertices first.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Sequence
+from typing import Any, Iterator, Mapping, Sequence
 
 import numpy as np
 
 from .. import transforms as T
-from ..errors import SceneError
-from ..geometry.mesh import Mesh
+from ..errors import MeshError, ParameterError, SceneError
+from ..geometry.mesh import Mesh, as_mesh
 from .expressions import value
 from .material import Material
 from .revision import Tracked
 
 OPS = ("translate", "rotate", "rotate_x", "rotate_y", "rotate_z", "scale", "matrix")
+_COUNTS = {"translate": (3,), "scale": (1, 3), "rotate": (4,), "rotate_x": (1,), "rotate_y": (1,), "rotate_z": (1,),
+           "matrix": (16,)}
+_FORMS = ("a 4×4 matrix, or a list of operations such as [('translate', [1, 0, 0]), ('rotate_y', 30)] or, as in "
+          "scene files, [{'translate': [1, 0, 0]}, {'rotate_y': 30}] (angles in degrees)")
+
+
+def normalize_transform(t: Any, where: str = "transform") -> Any:
+    """A node's ``transform`` in its stored form: None, a float32 (4, 4) array, or a list of ``(op, args)``.
+
+    Accepts a 4×4 array or nested list, ``(op, args)`` pairs and the scene file's one-key tables
+    ``{"translate": [1, 0, 0]}``. Operation names and argument counts are checked here (expressions
+    are checked when evaluated); anything else is a :class:`~sintesis.errors.ParameterError` naming the forms.
+    """
+    if t is None:
+        return None
+    if isinstance(t, np.ndarray) or (isinstance(t, (list, tuple)) and len(t) == 4 and
+                                     all(isinstance(r, (list, tuple, np.ndarray)) and len(r) == 4 and
+                                         not isinstance(r[0], str) for r in t)):
+        try:
+            m = np.asarray(t, dtype=np.float32)
+        except (TypeError, ValueError):
+            raise ParameterError(f"{where}: expected {_FORMS}") from None
+        if m.shape != (4, 4) or not np.all(np.isfinite(m)):
+            raise ParameterError(f"{where}: a matrix must be 4×4 finite numbers, got shape {m.shape}")
+        return m
+    if isinstance(t, (dict, tuple)) and t and (isinstance(t, dict) or isinstance(t[0], str)):
+        t = [t]  # one operation on its own
+    if not isinstance(t, (list, tuple)):
+        raise ParameterError(f"{where}: expected {_FORMS}; got a {type(t).__name__}")
+    ops = []
+    for i, op in enumerate(t):
+        if isinstance(op, Mapping):
+            if len(op) != 1:
+                raise ParameterError(f"{where}[{i}]: a table holds one operation, e.g. {{'translate': [1, 0, 0]}}; "
+                                 f"got keys {', '.join(map(str, op)) or 'none'}")
+            (name, args), = op.items()
+        elif isinstance(op, (list, tuple)) and len(op) == 2 and isinstance(op[0], str):
+            name, args = op
+        elif isinstance(op, (list, tuple)) and len(op) > 2 and isinstance(op[0], str):
+            name, args = op[0], list(op[1:])  # ("translate", 1, 2, 3)
+        else:
+            raise ParameterError(f"{where}[{i}]: expected an operation ('name', args) or {{'name': args}}, got {op!r}")
+        if name not in OPS:
+            raise ParameterError(f"{where}[{i}]: unknown transform {name!r}: expected one of {', '.join(OPS)}")
+        seq = list(args) if isinstance(args, (list, tuple, np.ndarray)) else [args]
+        if name == "matrix" and len(seq) == 4 and all(isinstance(r, (list, tuple, np.ndarray)) for r in seq):
+            seq = [x for r in seq for x in r]
+        if len(seq) not in _COUNTS[name] or not all(
+                isinstance(a, str) or (isinstance(a, (int, float, np.number)) and not isinstance(a, bool)) for a in seq):
+            expected = {"translate": "[x, y, z]", "scale": "a number or [sx, sy, sz]",
+                        "rotate": "[degrees, x, y, z]", "matrix": "16 numbers, row by row"}.get(name, "degrees")
+            raise ParameterError(f"{where}[{i}]: {name}: expected {expected} (numbers or expressions), got {args!r}")
+        ops.append((name, seq if len(seq) > 1 or isinstance(args, (list, tuple, np.ndarray)) else seq[0]))
+    return ops
+
 IDENTITY = np.eye(4, dtype=np.float32)
 IDENTITY.flags.writeable = False
 
@@ -31,7 +89,7 @@ def _args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
     return [value(a, env) for a in seq]
 
 
-def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
+def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:  # noqa: C901
     """One transform operation's matrix. Angles in degrees, as in scene files."""
     a = _args(op, args, env)
     if op == "translate" and len(a) == 3:
@@ -40,7 +98,7 @@ def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
         return T.scale(a)
     if op == "rotate" and len(a) == 4:
         if a[1:] == [0.0, 0.0, 0.0]:
-            raise SceneError("rotate: the axis must not be (0, 0, 0)")
+            raise ParameterError("rotate: the axis must not be (0, 0, 0)")
         return T.rotate(np.radians(a[0]), a[1:])
     if op in ("rotate_x", "rotate_y", "rotate_z") and len(a) == 1:
         return getattr(T, op)(np.radians(a[0]))
@@ -50,8 +108,8 @@ def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
                 "rotate_x": "degrees", "rotate_y": "degrees", "rotate_z": "degrees",
                 "matrix": "16 numbers, row by row"}
     if op not in expected:
-        raise SceneError(f"unknown transform {op!r}: expected one of {', '.join(OPS)}")
-    raise SceneError(f"{op}: expected {expected[op]}, got {args!r}")
+        raise ParameterError(f"unknown transform {op!r}: expected one of {', '.join(OPS)}")
+    raise ParameterError(f"{op}: expected {expected[op]}, got {args!r}")
 
 
 def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
@@ -63,6 +121,7 @@ def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
 
 
 def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.ndarray:
+    """The product of an operation list's matrices, left to right, at these parameter values."""
     m = np.eye(4, dtype=np.float64)
     for op, args in ops:
         m = m @ op_matrix(op, args, env)
@@ -71,7 +130,20 @@ def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.n
 
 @dataclass(eq=False)
 class Node(Tracked):
-    """A scene-graph node. ``mesh`` may be None for a pure transform (a group)."""
+    """A scene-graph node: a mesh drawn with a material, placed by a transform relative to its parent.
+
+    Parameters
+    ----------
+    name : the node's name (paths join names with ``/``: ``"crane/arm"``).
+    mesh : a :class:`~sintesis.geometry.Mesh`, a ``trimesh.Trimesh`` or ``trimesh.Scene``, anything with
+        ``vertices`` and ``faces`` arrays, or None for a pure transform (a group).
+    material : the :class:`~sintesis.scene.material.Material` (``Material()``, lit light grey, by default).
+    transform : None, a 4×4 matrix, or a list of operations, angles in degrees:
+        ``[("translate", [1, 0, 0]), ("rotate_y", 30)]`` or the scene file's
+        ``[{"translate": [1, 0, 0]}, {"rotate_y": 30}]``; arguments may be expressions (``"time * 30"``).
+    children : child nodes, placed relative to this one.
+    visible : a bool or an expression.
+    """
 
     name: str = ""
     mesh: Mesh | None = None
@@ -83,6 +155,27 @@ class Node(Tracked):
     features: dict[str, Any] = field(default_factory=dict)  # per-object technique options
     program: Any = None  # a reader's Program (scene/program.py) the object is drawn with, or None
     _static: tuple | None = field(default=None, repr=False, compare=False)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "transform":
+            label = self.__dict__.get("name")
+            value = normalize_transform(value, f"{label}: transform" if label else "transform")
+        elif name == "mesh" and value is not None and not isinstance(value, Mesh):
+            try:
+                value = as_mesh(value)
+            except MeshError as exc:
+                raise ParameterError(f"{self.__dict__.get('name') or 'node'}: mesh: {exc}") from None
+        elif name == "material" and not isinstance(value, Material):
+            if value is None:
+                value = Material()
+            elif isinstance(value, str):
+                value = Material.named(value)
+            else:
+                raise ParameterError(f"{self.__dict__.get('name') or 'node'}: material: expected a Material or a "
+                                     f"Table 5.1 name such as 'ruby', got a {type(value).__name__}")
+        elif name == "children" and not isinstance(value, list):
+            value = list(value)
+        super().__setattr__(name, value)
 
     def local_matrix(self, env: Mapping[str, float] | None = None) -> np.ndarray:
         """The transform relative to the parent at these parameter values.
@@ -107,13 +200,19 @@ class Node(Tracked):
         return m
 
     def is_visible(self, env: Mapping[str, float]) -> bool:
+        """Whether the node (and so its children) is drawn at these parameter values."""
         return bool(value(self.visible, env)) if isinstance(self.visible, str) else bool(self.visible)
 
     def add(self, *children: "Node") -> "Node":
+        """Append children; returns the node (``arm.add(hook)``)."""
+        for c in children:
+            if not isinstance(c, Node):
+                raise SceneError(f"{self.name or 'node'}.add: expected Node objects, got a {type(c).__name__}")
         self.children.extend(children)
         return self
 
-    def walk(self, prefix: str = ""):
+    def walk(self, prefix: str = "") -> "Iterator[tuple[str, Node]]":
+        """This node and its descendants, depth first, as ``(path, node)``; path names joined by ``/``."""
         path = f"{prefix}/{self.name}" if prefix else self.name
         yield path, self
         for c in self.children:

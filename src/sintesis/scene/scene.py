@@ -3,7 +3,17 @@
 :meth:`Scene.collect` flattens the hierarchy at a time and parameter values
 into draw items (mesh, world matrix, material), which is all a renderer
 needs. A scene knows no renderer: :func:`sintesis.render_scene` draws one,
-and in a notebook :mod:`sintesis.notebook` shows it.
+:func:`sintesis.render_animation` writes a film of it, and in a notebook
+:mod:`sintesis.notebook` shows it.
+
+Defaults that show something: a scene with no lights is drawn with
+:func:`default_light` (a white directional light from above, left of and behind
+the camera; off when any light is given, or with ``default_light=False``),
+a :class:`~sintesis.scene.node.Node` without a material gets ``Material()``
+(Phong-lit light grey), a mesh without normals gets smooth normals when a lit
+shading needs them, and a scene made without a camera fits the default
+camera's view direction to its objects each frame (``fit``, as
+:meth:`Camera.fit <sintesis.scene.camera.Camera.fit>`).
 """
 
 from __future__ import annotations
@@ -15,7 +25,7 @@ from typing import Any, Iterator, Mapping
 import numpy as np
 
 from ..errors import SceneError
-from ..geometry.mesh import Mesh
+from ..geometry.mesh import Mesh, as_mesh
 from ..transforms import transform_points
 from .camera import Camera
 from .light import Light
@@ -32,9 +42,26 @@ _CAMERA = tuple(s for s in SCENE_SECTIONS.values() if s.camera is not None)
 _MATERIAL = {k: s.material for k, s in OBJECT_SECTIONS.items() if s.material is not None}
 
 
+# The light a scene without lights is drawn with, in eye space: its rays travel forward (−z), down and to
+# the right, as from a lamp above, left of and behind the camera (PyVista's and Blender's key light).
+DEFAULT_LIGHT_EYE_DIRECTION = (0.35, -0.5, -1.0)
+
+
+def default_light(camera: Camera) -> Light:
+    """The light of a scene without lights, for ``camera``: a directional light whose rays travel away from the camera,
+    down and to the right (eye-space direction ``DEFAULT_LIGHT_EYE_DIRECTION``), white, ambient 0.2."""
+    rotation = np.asarray(camera.view_matrix(), dtype=np.float64)[:3, :3]  # world → eye
+    d = rotation.T @ np.asarray(DEFAULT_LIGHT_EYE_DIRECTION, dtype=np.float64)
+    return Light(type="directional", direction=tuple(d / np.linalg.norm(d)), name="default")
+
+
 @dataclass
 class Param:
-    """A named scene parameter: a value, its range, and the keys that change it in the viewer."""
+    """A named scene parameter: a value, its range, and the keys that change it in the viewer.
+
+    A scene file's ``[params]`` entry: ``value``, ``min``/``max`` (None: unbounded), ``step`` (one key press
+    in the viewer, one slider step in :func:`sintesis.notebook.interact`), ``keys`` (decrease, increase).
+    """
 
     value: float
     min: float | None = None
@@ -44,6 +71,7 @@ class Param:
     label: str = ""
 
     def clamp(self, v: float) -> float:
+        """``v`` inside [min, max] (either bound may be absent)."""
         if self.min is not None:
             v = max(self.min, v)
         if self.max is not None:
@@ -63,6 +91,8 @@ class View:
 
 @dataclass(eq=False)  # compared by identity: a frame's items are checked against the last frame's
 class DrawItem:
+    """One object to draw: its path name, mesh, world matrix, material, node and 1-based picking id."""
+
     name: str
     mesh: Mesh
     model: np.ndarray
@@ -73,8 +103,25 @@ class DrawItem:
 
 @dataclass(eq=False)
 class Scene(Tracked):
+    """A scene: objects (a tree of :class:`~sintesis.scene.node.Node`), camera, lights, parameters, options.
+
+    Parameters
+    ----------
+    nodes : the top-level objects.
+    camera : the camera. Without one, the default :class:`~sintesis.scene.camera.Camera`'s view
+        direction is fitted to the objects each frame (``fit`` becomes True).
+    lights : the lights; none means :func:`default_light` (unless ``default_light=False``).
+    background : the clear colour, RGB in [0, 1] (white by default, as in scene files).
+    size : the image size (width, height) :func:`sintesis.render_scene` uses when given none.
+    params : named parameters (:class:`Param`), used by expressions, the viewer and the notebook widget.
+    fit : place the camera so that every object is in view, each frame (None: only when no camera is given).
+    default_light : draw a scene that has no lights with :func:`default_light` (True by default).
+
+    The other fields are what a scene file's sections give (views, post-processing, techniques).
+    """
+
     nodes: list[Node] = field(default_factory=list)
-    camera: Camera = field(default_factory=Camera)
+    camera: Camera = None  # type: ignore[assignment]  # None: the default camera, fitted (see fit)
     lights: list[Light] = field(default_factory=list)
     background: tuple[float, float, float] = (1.0, 1.0, 1.0)
     size: tuple[int, int] = (800, 600)
@@ -82,7 +129,7 @@ class Scene(Tracked):
     views: list[View] = field(default_factory=list)
     depth_test: bool = True
     samples: int = 0
-    fit: bool = False  # place the camera so every object is in view
+    fit: bool | None = None  # place the camera so every object is in view (None: when no camera was given)
     post: list[Any] = field(default_factory=list)  # post-processing passes (chapter 9)
     output: str = "linear"  # or "srgb"
     transparency: str = "sorted"  # or "weighted": how transparent objects are composed (chapter 7)
@@ -90,9 +137,40 @@ class Scene(Tracked):
     source: Path | None = None
     files: list[Path] = field(default_factory=list)  # files a scene file read (itself, meshes, images, GLSL)
     menu: list[Any] = field(default_factory=list)  # viewer pop-up menu entries of the scene
+    default_light: bool = True  # no lights: draw with default_light(camera); False: darkness (ambient 0)
+
+    def __post_init__(self) -> None:
+        if self.camera is None:
+            self.camera = Camera()
+            if self.fit is None:
+                self.fit = True
+        elif not isinstance(self.camera, Camera):
+            raise SceneError(f"Scene camera: expected a sintesis Camera, got {type(self.camera).__name__}")
+        if self.fit is None:
+            self.fit = False
+        if isinstance(self.nodes, Node) or not isinstance(self.nodes, (list, tuple)):
+            raise SceneError(f"Scene nodes: expected a list of Node, got {type(self.nodes).__name__}")
+        bad = [n for n in self.nodes if not isinstance(n, Node)]
+        if bad:
+            raise SceneError(f"Scene nodes: expected Node objects, got a {type(bad[0]).__name__} "
+                             f"(wrap a mesh as Node('name', mesh))")
+        if not isinstance(self.nodes, list):
+            self.nodes = list(self.nodes)
+        if isinstance(self.lights, Light):
+            self.lights = [self.lights]
+        try:
+            w, h = self.size
+            ok = all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= 1 for v in (w, h))
+        except (TypeError, ValueError):
+            ok = False
+        if not ok:
+            raise SceneError(f"Scene size: expected (width, height), two positive integers, got {self.size!r}")
+        self.size = (int(w), int(h))
 
     # --- parameters --------------------------------------------------------
     def env(self, time: float = 0.0, overrides: Mapping[str, float] | None = None) -> dict[str, float]:
+        """The names expressions see at ``time``: every parameter's value (or its override), ``time``,
+        and what the techniques add (keyframe tracks, paths)."""
         env = {k: p.value for k, p in self.params.items()}
         for k, v in (overrides or {}).items():
             if k not in self.params:
@@ -112,11 +190,25 @@ class Scene(Tracked):
                 cam = sec.camera(self.extras[sec.key], env, cam)
         return cam
 
-    def lights_at(self, env: Mapping[str, float]) -> list[Light]:
-        """The lights with their expression-valued positions and directions evaluated in ``env``."""
+    def lights_at(self, env: Mapping[str, float], camera: Camera | None = None) -> list[Light]:
+        """The lights with their expression-valued positions and directions evaluated in ``env``.
+
+        A scene without lights gives ``[default_light(camera)]`` (the camera at ``env`` when
+        ``camera`` is None), unless ``default_light`` is False.
+        """
+        if not self.lights:
+            if not self.default_light:
+                return []
+            return [default_light(camera if camera is not None else self.camera_at(env))]
         return [l.at(env) for l in self.lights]
 
     def set_param(self, name: str, v: float) -> float:
+        """Set parameter ``name`` to ``v``, clamped to its [min, max]; returns the value set.
+
+        Raises :class:`~sintesis.errors.SceneError` for a name the scene does not declare.
+        """
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)) or not np.isfinite(v):
+            raise SceneError(f"parameter {name!r}: expected a finite number, got {v!r}")
         if name not in self.params:
             raise SceneError(f"unknown parameter {name!r} (parameters: {', '.join(sorted(self.params)) or 'none'})")
         p = self.params[name]
@@ -125,14 +217,25 @@ class Scene(Tracked):
 
     # --- flattening --------------------------------------------------------
     def add(self, *nodes: Node) -> "Scene":
+        """Append top-level objects; returns the scene (``scene.add(a, b).add(c)``)."""
+        for n in nodes:
+            if not isinstance(n, Node):
+                raise SceneError(f"Scene.add: expected Node objects, got a {type(n).__name__} "
+                                 f"(wrap a mesh as Node('name', mesh))")
         self.nodes.extend(nodes)
         return self
 
     def walk(self) -> Iterator[tuple[str, Node]]:
+        """Every node, depth first in scene order, as ``(path, node)`` pairs.
+
+        ``path`` is the names from the top object down joined by ``/`` (``"crane/arm/hook"``),
+        the name :meth:`find` and error messages use.
+        """
         for n in self.nodes:
             yield from n.walk()
 
     def find(self, name: str) -> Node:
+        """The first node whose name or path (``"crane/arm"``) is ``name``; else a :class:`SceneError`."""
         for path, node in self.walk():
             if node.name == name or path == name:
                 return node
@@ -140,7 +243,7 @@ class Scene(Tracked):
 
     def collect(self, time: float = 0.0, overrides: Mapping[str, float] | None = None,
                 env: Mapping[str, float] | None = None) -> list[DrawItem]:
-        """The draw items at these parameter values, in scene order.
+        """The draw items at these parameter values, in scene order (what a renderer draws).
 
         A static scene (nothing depends on time or parameters) is flattened once:
         while the scene graph's revision (:mod:`sintesis.scene.revision`) stays
@@ -176,6 +279,8 @@ class Scene(Tracked):
                 mesh = node.mesh
                 if mat.shading == "flat" and mesh.is_surface:
                     mesh = mesh.flat_shaded()  # "Plano" (section 5.3): the normal of each polygon, made once
+                elif mat.lit and mesh.is_surface and not mesh.has("normal"):
+                    mesh = mesh.smooth_shaded()  # lit without normals: smooth ones, as scene files do; made once
                 items.append(DrawItem(path, mesh, world if world.dtype == np.float32 else
                                       world.astype(np.float32), mat, node, ident))
             for c in node.children:
@@ -190,7 +295,25 @@ class Scene(Tracked):
         self.__dict__.pop("_collect_cache", None)
         return items
 
+    def frames(self, frames: Any = None, fps: float | None = None) -> list[tuple[int, float]]:
+        """The ``(frame, time)`` pairs of an animation of this scene: frame ``k`` is drawn at ``k / fps``.
+
+        ``frames`` is a count (``48``: frames 0…47), a ``range``, an ``"a:b[:step]"`` string or a
+        :class:`~sintesis.animation.FrameRange`; None is one second. ``fps`` defaults to the scene's
+        ``[animation] fps``, else 24. Draw them with ``Renderer.render(scene, time=t)``, or let
+        :func:`sintesis.render_animation` (a video or image-sequence file, with a progress bar) or
+        :func:`sintesis.animation_frames` (the images, in memory) do it.
+        """
+        from ..animation.clock import as_frame_range, check_fps
+        if fps is None:
+            anim = self.extras.get("animation")
+            fps = anim.fps if anim is not None and getattr(anim, "fps", None) else 24.0
+        f = check_fps(fps)
+        rng = as_frame_range(round(f) if frames is None else frames)
+        return [(k, k / f) for k in rng]
+
     def bounds(self, time: float = 0.0, items: list[DrawItem] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """The world-space axis-aligned box ``(lo, hi)`` around every visible object at ``time``."""
         items = items if items is not None else self.collect(time)
         if not items:
             return np.full(3, -1.0), np.full(3, 1.0)
