@@ -5,13 +5,17 @@ The public API (imported lazily, so ``import sintesis`` stays fast):
 - ``load_scene(path, overrides=(), allow_outside=False)`` → :class:`Scene`
 - ``Scene``, ``Node``, ``Camera``, ``Light``, ``Material`` — plain scene data
 - ``Program(vertex=..., fragment=..., uniforms=...)`` — the reader's own GLSL, from files or strings
-- ``Renderer(width, height, samples=0)`` with ``render(scene, time=0.0)`` → uint8 (H, W, 4)
+- ``Renderer(width, height, samples=0)`` with ``render(scene, time=0.0)`` → uint8 (H, W, 4); a renderer
+  belongs to the thread that made it
 - ``render_scene(scene, width=None, height=None)`` — one image in one call
 - ``Mesh``, ``make_primitive(name, **params)``, ``load_mesh(path)`` — chapter 2
 - ``transforms`` — the book's matrices (chapters 3, 4, 7)
 - ``read_image(path)``, ``write_image(path, image)`` — PNG/JPEG/… and raw ``.rgb``
 - ``Texture2D``, ``load_texture(path, **sampler)`` — chapter 6; ``textures`` for cube maps, noise (chapter 8)
 - ``Track``, ``MotionPath``, ``ParticleSystem``, ``FrameRange`` — chapter 12 (``animation`` for the rest)
+- ``render_animation(scene, "out.mp4", frames=48, fps=24)`` — a film (or image sequence) with the CLI's
+  progress bar; ``animation_frames(scene, ...)`` — the same frames as arrays; ``VideoWriter`` — your own frames
+  to MP4/WebM/GIF
 - ``SintesisError`` — the exception family every user error belongs to
 """
 
@@ -33,6 +37,8 @@ _EXPORTS = {
     "SintesisError": "sintesis.errors",
     "Track": "sintesis.animation.keyframes", "MotionPath": "sintesis.animation.paths",
     "ParticleSystem": "sintesis.animation.particles", "FrameRange": "sintesis.animation.clock",
+    "render_animation": "sintesis.animation.frames", "animation_frames": "sintesis.animation.frames",
+    "VideoWriter": "sintesis.animation.video",
 }
 _MODULES = {"transforms", "curves", "imaging", "geometry", "scene", "render", "textures", "animation", "gallery"}
 

@@ -13,7 +13,7 @@ import sys
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Iterator
 
 import numpy as np
 
@@ -23,7 +23,7 @@ from .video import SequenceWriter, VideoWriter, frame_path, is_complete, output_
 
 @dataclass(frozen=True)
 class FrameJob:
-    """What a film is: scene file, overrides, size, samples, fps."""
+    """What a film is: scene file, overrides, size, samples, fps (small and picklable, for workers)."""
 
     scene: str
     overrides: tuple[str, ...] = ()
@@ -33,9 +33,11 @@ class FrameJob:
     fps: float = 24.0
 
     def key(self) -> tuple:
+        """What identifies the scene a worker builds (its renderers are kept per key)."""
         return (str(Path(self.scene).resolve()), self.overrides, self.allow_outside, self.size, self.samples)
 
     def time(self, frame: int) -> float:
+        """Scene time of ``frame``: ``frame / fps``."""
         return frame / self.fps
 
 
@@ -63,10 +65,12 @@ class FrameRenderer:
         self.lock = threading.Lock()  # one GL context per process: draw one frame at a time
 
     def render(self, frame: int) -> np.ndarray:
+        """Frame ``frame`` of the job as RGBA uint8 (H, W, 4)."""
         with self.lock:
             return self.renderer.render(self.scene, time=self.job.time(frame))
 
     def release(self) -> None:
+        """Free the renderer."""
         self.renderer.release()
 
 
@@ -146,4 +150,72 @@ def render_frames(job: FrameJob, frames: FrameRange, output: str | Path, resume:
     return report
 
 
-__all__ = ["FrameJob", "FrameRenderer", "Report", "render_frames", "pending_frames", "progress_bar"]
+def _python_job(scene, fps, size, samples) -> FrameJob:
+    from ..scene.scene import Scene
+    from ..errors import ParameterError
+    if not isinstance(scene, Scene):
+        raise ParameterError(f"expected a sintesis Scene (sintesis.load_scene(path) or Scene(...)), got "
+                             f"{'None' if scene is None else type(scene).__name__}")
+    if fps is None:
+        anim = scene.extras.get("animation")
+        fps = anim.fps if anim is not None and getattr(anim, "fps", None) else 24.0
+    if size is not None:
+        from ..render.renderer import check_size
+        size = check_size(*size, what="size")
+    return FrameJob(str(scene.source or "<python>"), (), False, size, samples, check_fps(fps))
+
+
+def render_animation(scene, output: str | Path, frames=None, fps: float | None = None,
+                     size: tuple[int, int] | None = None, samples: int | None = None,
+                     progress: bool | None = None, resume: bool = False) -> Report:
+    """Render an animation of ``scene`` to a video (MP4, WebM, GIF) or an image sequence, as ``sintesis render --frames``.
+
+    Parameters
+    ----------
+    scene : a :class:`~sintesis.scene.Scene` (``sintesis.load_scene(path)`` or one built in Python).
+    output : ``"out.mp4"``, ``"out.webm"``, ``"out.gif"`` (the ``video`` extra) or an image sequence
+        ``"frames/%04d.png"``. A video appears only when complete (written under a temporary name).
+    frames : a frame count (``48``: frames 0…47), a ``range``, ``"a:b[:step]"`` or a
+        :class:`~sintesis.animation.FrameRange`; None is one second of frames.
+    fps : frames per second; frame ``k`` is drawn at time ``k / fps``. Default: the scene's
+        ``[animation] fps``, else 24.
+    size : (width, height); default the scene's ``size``.
+    samples : multisample count; default the scene's.
+    progress : the CLI's progress bar on stderr (frames/s, time left): None shows it on a terminal only.
+    resume : for an image sequence, keep frames already complete.
+
+    Returns
+    -------
+    Report
+        ``rendered`` (frame numbers), ``skipped`` and ``size``.
+    """
+    from .clock import as_frame_range
+    job = _python_job(scene, fps, size, samples)
+    rng = as_frame_range(round(job.fps) if frames is None else frames)
+    return render_frames(job, rng, output, resume=resume, progress=progress, scene=scene)
+
+
+def animation_frames(scene, frames=None, fps: float | None = None, size: tuple[int, int] | None = None,
+                     samples: int | None = None, progress: bool | None = False) -> Iterator[np.ndarray]:
+    """The images of an animation of ``scene``, one RGBA uint8 (H, W, 4) array per frame, in order.
+
+    The same frames and times as :func:`render_animation` (frame ``k`` at ``k / fps``), kept in memory:
+    for a notebook (:func:`sintesis.notebook.show_video`) or your own writer. One renderer draws them
+    all, in the calling thread, and is released when the iteration ends.
+    """
+    from .clock import as_frame_range
+    job = _python_job(scene, fps, size, samples)
+    rng = as_frame_range(round(job.fps) if frames is None else frames)
+    fr = FrameRenderer(job, scene)
+    try:
+        with progress_bar(len(rng), progress) as bar:
+            for k in rng:
+                image = fr.render(k)
+                bar.update(1)
+                yield image
+    finally:
+        fr.release()
+
+
+__all__ = ["FrameJob", "FrameRenderer", "Report", "render_frames", "render_animation", "animation_frames",
+           "pending_frames", "progress_bar"]

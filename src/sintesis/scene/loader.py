@@ -7,6 +7,7 @@ scene file and may not leave its folder unless ``allow_outside`` is given.
 
 from __future__ import annotations
 
+import json
 import re
 import sys
 from pathlib import Path
@@ -176,8 +177,32 @@ def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0, file
     return merge(read_with_base(base_path, allow_outside, depth + 1, files), raw)
 
 
-def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: bool = False) -> Scene:
-    """Read, validate and build a scene file; ``overrides`` are ``NAME=VALUE`` strings."""
+def override_strings(overrides: Any) -> list[str]:
+    """``load_scene``'s overrides as ``KEY=VALUE`` strings: a list of them, one string, or a mapping."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, str):
+        overrides = [overrides]
+    elif isinstance(overrides, Mapping):
+        overrides = [f"{k}={json.dumps(v)}" for k, v in overrides.items()]  # TOML reads JSON's numbers, strings, lists
+    try:
+        items = list(overrides)
+    except TypeError:
+        raise SceneError(f"overrides: expected 'KEY=VALUE' strings or a mapping, got a {type(overrides).__name__}") from None
+    for o in items:
+        if not isinstance(o, str) or "=" not in o:
+            raise SceneError(f"overrides: expected 'KEY=VALUE' strings (as --set takes them), got {o!r}")
+    return items
+
+
+def load_scene(path: str | Path, overrides: Iterable[str] | Mapping[str, Any] | str = (),
+               allow_outside: bool = False) -> Scene:
+    """Read, validate and build a scene file.
+
+    ``overrides`` are ``"KEY=VALUE"`` strings, as ``--set`` takes them (``["crane.turn=30"]``; one
+    string alone is one override), or a mapping ``{"crane.turn": 30}``.
+    """
+    overrides = override_strings(overrides)
     path = Path(path)
     files: list[Path] = []
     raw = read_with_base(path, allow_outside, files=files)

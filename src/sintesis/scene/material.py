@@ -143,7 +143,9 @@ class Material(Tracked):
             self.wireframe = _rgb(self.wireframe, "wireframe")
 
     def __setattr__(self, name: str, value: Any) -> None:
-        if name == "features":
+        if name == "textures":
+            value = as_textures(value)
+        elif name == "features":
             # A technique's value is converted once, here (a dict from Python becomes the typed value a
             # scene file gives): a draw never converts, and a noise map is made once, not every frame.
             value = Features(convert_features(value))
@@ -188,6 +190,32 @@ class Material(Tracked):
 
 
 MATERIAL_NAMES = tuple(_TABLE_5_1)
+
+
+def as_textures(value: Any) -> list[Any]:
+    """``Material.textures`` as stored: a list of :class:`~sintesis.textures.Texture2D` or binding specs.
+
+    One texture or a list; each a Texture2D, a scene file's binding spec (a dict), a numpy image
+    array ((H, W[, C]) uint8 or float in [0, 1], first row at the top), a Pillow image, or an image
+    file's path (read once, here).
+    """
+    from pathlib import Path
+    from ..textures.texture import Texture2D, load_texture
+    if value is None:
+        return []
+    items = [value] if not isinstance(value, (list, tuple)) else list(value)
+    out = []
+    for i, t in enumerate(items):
+        if isinstance(t, (Texture2D, dict)):
+            out.append(t)
+        elif isinstance(t, (str, Path)):
+            out.append(load_texture(t))
+        elif isinstance(t, np.ndarray) or hasattr(t, "__array_interface__") or hasattr(t, "__array__"):
+            out.append(Texture2D(np.asarray(t), name=f"textures[{i}]"))
+        else:
+            raise ParameterError(f"material textures[{i}]: expected a Texture2D, a numpy image, a Pillow image or "
+                                 f"an image path, got a {type(t).__name__}")
+    return out
 
 
 class Features(TrackedDict):
