@@ -13,6 +13,19 @@ displayable with :func:`show`::
     show(small, scale=4)                             # nearest-neighbour enlargement of a tiny image
 
 Nothing here needs Jupyter or GL: :func:`show` only wraps a numpy array.
+
+Animations display inline as video with :func:`show_video` (a scene, a list of frames or a video
+file; ``<video>`` for MP4/WebM, an image for GIF), and :func:`interact` shows a scene with a slider
+per ``[params]`` entry, re-rendering when one moves (``pip install "sintesis[notebook]"``, which
+brings ipywidgets; JupyterLab, Jupyter Notebook 7 and VS Code show it)::
+
+    from sintesis.notebook import interact, show_video
+    interact(sintesis.load_scene("crane.toml"))                # sliders crane.turn, crane.hoist, …
+    show_video(scene, frames=48, fps=24)                       # a two-second clip, inline
+
+Orbit by dragging the image works where the ``ipyevents`` package is installed (it sends the mouse
+events of a widget to Python); without it :func:`interact` adds two sliders, azimuth and elevation
+in degrees, that turn the camera the same way.
 """
 
 from __future__ import annotations
@@ -24,12 +37,12 @@ import numpy as np
 
 from .errors import ImageError
 
-__all__ = ["Shown", "show", "scene_png", "register"]
+__all__ = ["Shown", "show", "scene_png", "register", "ShownVideo", "show_video", "Interactive", "interact"]
 
 PREVIEW_SIZE = 640  # a scene's inline image is at most this wide or high
 
 
-def scene_png(scene) -> bytes:
+def scene_png(scene: object) -> bytes:
     """A scene rendered at its own size (at most :data:`PREVIEW_SIZE` a side), PNG-encoded."""
     from .images import png_bytes
     from .render.renderer import render_scene
@@ -38,7 +51,7 @@ def scene_png(scene) -> bytes:
     return png_bytes(render_scene(scene, max(1, int(w * k)), max(1, int(h * k))))
 
 
-def register(shell=None) -> bool:
+def register(shell: object = None) -> bool:
     """Make IPython display scenes inline (PNG); returns whether a shell was found.
 
     The formatter is registered by the type's name, so nothing is imported until a
@@ -56,7 +69,7 @@ def register(shell=None) -> bool:
     return True
 
 
-def load_ipython_extension(shell) -> None:
+def load_ipython_extension(shell: object) -> None:
     """``%load_ext sintesis.notebook``."""
     register(shell)
 
@@ -143,3 +156,221 @@ def show(image, scale: int = 1, labels: Sequence[str] | None = None, cols: int |
     if scale > 1:
         a = a.repeat(scale, axis=0).repeat(scale, axis=1)
     return Shown(a)
+
+
+# --------------------------------------------------------------------------- animations inline
+
+_VIDEO_TYPES = {".mp4": "video/mp4", ".webm": "video/webm", ".gif": "image/gif"}
+
+
+class ShownVideo:
+    """A video (MP4/WebM) or GIF that Jupyter displays inline, embedded in the notebook (``_repr_html_``)."""
+
+    def __init__(self, data: bytes, mimetype: str, width: int | None = None):
+        self.data, self.mimetype, self.width = data, mimetype, width
+
+    def _repr_html_(self) -> str:
+        import base64
+        src = f"data:{self.mimetype};base64,{base64.b64encode(self.data).decode('ascii')}"
+        width = f' width="{self.width}"' if self.width else ""
+        if self.mimetype == "image/gif":
+            return f'<img src="{src}"{width}/>'
+        return f'<video controls autoplay loop muted playsinline{width}><source src="{src}" type="{self.mimetype}"></video>'
+
+    def __repr__(self) -> str:
+        return f"<sintesis video {self.mimetype}, {len(self.data)} bytes>"
+
+
+def show_video(source, frames=None, fps: float | None = None, size: tuple[int, int] | None = None,
+               format: str = "mp4", width: int | None = None) -> ShownVideo:
+    """Show an animation inline: a scene's frames, a list of images, or a video file.
+
+    Parameters
+    ----------
+    source
+        A :class:`~sintesis.scene.Scene` (drawn with :func:`sintesis.render_animation`: ``frames``,
+        ``fps`` and ``size`` as there), a sequence of (H, W[, C]) images, or the path of an MP4, WebM
+        or GIF file (embedded as it is).
+    format
+        ``"mp4"`` (the default), ``"webm"`` or ``"gif"``: what a scene or a list of frames is encoded
+        as (the ``video`` extra: imageio and ffmpeg).
+    width
+        The displayed width in pixels (default: the video's own).
+    """
+    import tempfile
+    from .scene.scene import Scene
+    if isinstance(source, (str, Path)):
+        p = Path(source)
+        if p.suffix.lower() not in _VIDEO_TYPES:
+            raise ImageError(f"show_video: {p}: expected an .mp4, .webm or .gif file")
+        if not p.is_file():
+            raise ImageError(f"show_video: {p}: no such file")
+        return ShownVideo(p.read_bytes(), _VIDEO_TYPES[p.suffix.lower()], width)
+    suffix = f".{format.lower().lstrip('.')}"
+    if suffix not in _VIDEO_TYPES:
+        raise ImageError(f"show_video: format {format!r}: expected 'mp4', 'webm' or 'gif'")
+    with tempfile.TemporaryDirectory(prefix="sintesis-video-") as tmp:
+        out = Path(tmp) / f"clip{suffix}"
+        if isinstance(source, Scene):
+            from .animation.frames import render_animation
+            render_animation(source, out, frames=frames, fps=fps, size=size, progress=False)
+        else:
+            from .animation.clock import check_fps
+            from .animation.video import VideoWriter
+            images = [_as_image(i) for i in source]
+            if not images:
+                raise ImageError("show_video: no frames")
+            with VideoWriter(out, check_fps(24.0 if fps is None else fps)) as writer:
+                for im in images:
+                    writer.append(im)
+        return ShownVideo(out.read_bytes(), _VIDEO_TYPES[suffix], width)
+
+
+# --------------------------------------------------------------------------- the interactive widget
+
+def _widgets():
+    try:
+        import ipywidgets
+    except ImportError:
+        from .errors import SintesisError
+        raise SintesisError('sintesis.notebook.interact needs ipywidgets: pip install "sintesis[notebook]"') from None
+    return ipywidgets
+
+
+def _slider_range(p) -> tuple[float, float, float]:
+    """(min, max, step) of a parameter's slider: its own bounds, else 50 steps either side of the value."""
+    step = float(p.step) if p.step and p.step > 0 else 1.0
+    lo = float(p.min) if p.min is not None else float(p.value) - 50 * step
+    hi = float(p.max) if p.max is not None else float(p.value) + 50 * step
+    return lo, hi, step
+
+
+class Interactive:
+    """What :func:`interact` returns: the scene's image and its controls, kept in sync.
+
+    ``widget`` is the ipywidgets box Jupyter displays (the object displays itself too);
+    ``image`` the ``ipywidgets.Image``; ``sliders`` the parameter sliders by name (and
+    ``"azimuth"``/``"elevation"`` when there is no drag support); ``last`` the last frame
+    drawn, RGBA uint8. :meth:`update` draws again; :meth:`close` frees the renderer.
+    """
+
+    def __init__(self, scene, width: int | None = None, height: int | None = None, time: float = 0.0,
+                 orbit: bool = True):
+        from .render.renderer import Renderer, check_size
+        from .scene.scene import Scene
+        if not isinstance(scene, Scene):
+            raise ImageError(f"interact: expected a sintesis Scene, got {type(scene).__name__}")
+        w, h = scene.size
+        if width is None and height is None:
+            k = min(1.0, PREVIEW_SIZE / max(w, h))
+            width, height = max(1, int(w * k)), max(1, int(h * k))
+        elif width is None or height is None:
+            k = (width / w) if width is not None else (height / h)
+            width, height = (width or max(1, round(w * k))), (height or max(1, round(h * k)))
+        width, height = check_size(width, height, "interact size")
+        ipw = _widgets()
+        self.scene, self.time = scene, float(time)
+        self.renderer = Renderer(width, height, scene.samples)
+        self.image = ipw.Image(format="png", width=width, height=height)
+        self.sliders: dict = {}
+        self.last: np.ndarray | None = None
+        self._home = scene.camera
+        controls = []
+        for name, p in scene.params.items():
+            lo, hi, step = _slider_range(p)
+            slider = ipw.FloatSlider(value=float(p.value), min=lo, max=hi, step=step, description=p.label or name,
+                                     continuous_update=True, readout_format=".3g",
+                                     style={"description_width": "initial"})
+            slider.observe(self._param_observer(name), names="value")
+            self.sliders[name] = slider
+            controls.append(slider)
+        self.drag = None
+        if orbit:
+            self.drag = self._drag_events()
+            if self.drag is None:  # no mouse events here: orbit with two sliders, in degrees
+                for name, lo, hi in (("azimuth", -180.0, 180.0), ("elevation", -89.0, 89.0)):
+                    slider = ipw.FloatSlider(value=0.0, min=lo, max=hi, step=1.0, description=f"{name} (°)",
+                                             style={"description_width": "initial"})
+                    slider.observe(self._orbit_observer, names="value")
+                    self.sliders[name] = slider
+                    controls.append(slider)
+        self.widget = ipw.VBox([self.image, *controls])
+        self.update()
+
+    # --- callbacks (plain functions: a test calls them without a front end) ---
+    def _param_observer(self, name: str):
+        def on_change(change) -> None:
+            self.scene.set_param(name, change["new"])
+            self.update()
+        return on_change
+
+    def _orbit_observer(self, change=None) -> None:
+        from .app.camera_control import orbit
+        az = float(self.sliders["azimuth"].value)
+        el = float(self.sliders["elevation"].value)
+        self.scene.camera = orbit(self._home, np.radians(az), np.radians(el))
+        self.update()
+
+    def _drag_events(self):
+        try:
+            from ipyevents import Event
+        except ImportError:
+            return None
+        ev = Event(source=self.image, watched_events=["mousedown", "mouseup", "mousemove", "mouseleave"],
+                   prevent_default_action=True)
+        state = {"down": None}
+
+        def handle(event: dict) -> None:
+            kind = event.get("type")
+            if kind == "mousedown":
+                state["down"] = (event.get("relativeX", 0), event.get("relativeY", 0))
+            elif kind in ("mouseup", "mouseleave"):
+                state["down"] = None
+            elif kind == "mousemove" and state["down"] is not None:
+                x, y = event.get("relativeX", 0), event.get("relativeY", 0)
+                self.drag_by(x - state["down"][0], y - state["down"][1])
+                state["down"] = (x, y)
+        ev.on_dom_event(handle)
+        return ev
+
+    def drag_by(self, dx: float, dy: float) -> None:
+        """Orbit as a mouse drag of (dx, dy) pixels would (0.4° a pixel, as the viewer), and draw again."""
+        from .app.camera_control import orbit
+        self.scene.camera = orbit(self.scene.camera, np.radians(-0.4 * dx), np.radians(0.4 * dy))
+        self.update()
+
+    def update(self) -> np.ndarray:
+        """Draw the scene at its current parameter values and show it; returns the frame."""
+        from .images import png_bytes
+        self.last = self.renderer.render(self.scene, time=self.time)
+        self.image.value = png_bytes(self.last)
+        return self.last
+
+    def close(self) -> None:
+        """Free the renderer and close the widgets."""
+        self.renderer.release()
+        self.widget.close()
+
+    def _ipython_display_(self) -> None:
+        from IPython.display import display
+        display(self.widget)
+
+    def __repr__(self) -> str:
+        return f"<sintesis interact: {len(self.scene.params)} parameters>"
+
+
+def interact(scene, width: int | None = None, height: int | None = None, time: float = 0.0,
+             orbit: bool = True) -> Interactive:
+    """Show ``scene`` in a notebook with a slider per ``[params]`` entry, drawn again as one moves.
+
+    Each slider's range and step are the parameter's ``min``, ``max`` and ``step`` (a parameter with
+    no bounds gets 50 steps either side of its value); moving it calls
+    :meth:`Scene.set_param <sintesis.scene.Scene.set_param>` and draws the scene again with one
+    renderer kept for the widget. ``orbit``: drag the image to turn the camera about its target
+    where ``ipyevents`` is installed, else two sliders (azimuth, elevation, in degrees). The size
+    defaults to the scene's, at most :data:`PREVIEW_SIZE` a side.
+
+    Needs ipywidgets (``pip install "sintesis[notebook]"``); works in JupyterLab, Jupyter
+    Notebook and VS Code. The renderer belongs to the kernel's thread, as every renderer does.
+    """
+    return Interactive(scene, width, height, time, orbit)
