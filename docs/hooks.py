@@ -243,14 +243,29 @@ def api_index() -> str:
     return "\n".join(lines) + "\n"
 
 
+def _undocumented_members(cls) -> list[str]:
+    """A public class's own public methods and properties without a docstring (they would not be shown)."""
+    out = []
+    for k, v in vars(cls).items():
+        if k.startswith("_"):
+            continue
+        f = v.fget if isinstance(v, property) else v.__func__ if isinstance(v, (staticmethod, classmethod)) else v
+        if (inspect.isfunction(f) or isinstance(v, property)) and not (getattr(f, "__doc__", None) or "").strip():
+            out.append(f"{cls.__module__}.{cls.__qualname__}.{k}")
+    return out
+
+
 def undocumented() -> list[str]:
-    """Public functions and classes without a docstring: ``sintesis.__all__`` and each API module's."""
+    """Public names without a docstring: ``sintesis.__all__``, each API module's functions and classes,
+    and the public methods and properties of those classes (mkdocstrings leaves undocumented ones out)."""
     import sintesis
     missing = []
     for name in sintesis.__all__:
         obj = getattr(sintesis, name)
         if not inspect.getdoc(obj):
             missing.append(f"sintesis.{name}")
+        if inspect.isclass(obj):
+            missing += _undocumented_members(obj)
     for m in api_modules():
         mod = importlib.import_module(f"sintesis.{m}")
         mods = [mod] + ([] if hasattr(mod, "__all__") or not hasattr(mod, "__path__") else
@@ -266,6 +281,8 @@ def undocumented() -> list[str]:
                 obj = getattr(sub, n, None)
                 if (inspect.isfunction(obj) or inspect.isclass(obj)) and not (obj.__doc__ or "").strip():
                     missing.append(f"{sub.__name__}.{n}")
+                if inspect.isclass(obj):
+                    missing += _undocumented_members(obj)
     return sorted(set(missing))
 
 

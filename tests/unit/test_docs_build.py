@@ -176,3 +176,36 @@ def test_an_undocumented_public_function_is_reported(monkeypatch):
     monkeypatch.setitem(sys.modules, "sintesis._docs_fake", fake)
     monkeypatch.setattr(hooks, "api_modules", lambda: ["_docs_fake"])
     assert hooks.undocumented() == ["sintesis._docs_fake.bare"]
+
+
+def test_an_undocumented_public_method_or_property_is_reported(monkeypatch):
+    hooks = _hooks()
+    fake = types.ModuleType("sintesis._docs_fake2")
+    fake.__doc__ = "A module for this test."
+    fake.__all__ = ["Thing"]
+    exec(textwrap.dedent('''
+        class Thing:
+            """Documented class."""
+            def documented(self):
+                """Has one."""
+            def bare(self):
+                pass
+            @property
+            def size(self):
+                return 1
+            def _private(self):
+                pass
+    '''), fake.__dict__)
+    fake.Thing.__module__ = fake.__name__
+    monkeypatch.setitem(sys.modules, "sintesis._docs_fake2", fake)
+    monkeypatch.setattr(hooks, "api_modules", lambda: ["_docs_fake2"])
+    assert hooks.undocumented() == ["sintesis._docs_fake2.Thing.bare", "sintesis._docs_fake2.Thing.size"]
+
+
+def test_the_scene_methods_new_users_look_for_are_in_the_api_reference(site):
+    page = (site / "api" / "scene.html").read_text(encoding="utf-8")
+    for name in ("Scene.find", "Scene.add", "Scene.set_param", "Scene.walk", "Material.with_", "Camera.with_"):
+        assert f'id="sintesis.scene.{name}"' in page, name
+    index = (site / "api" / "index.html").read_text(encoding="utf-8")
+    for name in ("render_animation", "VideoWriter", "animation_frames"):
+        assert name in index, name

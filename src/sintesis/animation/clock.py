@@ -73,9 +73,11 @@ class FrameRange:
         return iter(range(self.start, self.stop, self.step))
 
     def frames(self) -> list[int]:
+        """The frame numbers, in order."""
         return list(self)
 
     def times(self, fps: float) -> list[float]:
+        """Each frame's scene time at ``fps``: ``k / fps``."""
         f = check_fps(fps)
         return [k / f for k in self]
 

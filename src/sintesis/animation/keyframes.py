@@ -101,10 +101,12 @@ class Track:
 
     @property
     def dim(self) -> int:
+        """How many numbers each key holds (1 for a scalar track)."""
         return 1 if self.values.ndim == 1 else int(self.values.shape[1])
 
     @property
     def duration(self) -> float:
+        """Time from the first key to the last, in seconds."""
         return float(self.times[-1] - self.times[0])
 
     def _local_time(self, t: np.ndarray) -> np.ndarray:

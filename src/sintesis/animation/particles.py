@@ -177,6 +177,7 @@ class ParticleSystem:
 
     @property
     def count(self) -> int:
+        """The number of particles."""
         return len(self.position)
 
     # --- from a scene section ------------------------------------------------------

@@ -80,6 +80,7 @@ class MotionPath:
 
     @property
     def length(self) -> float:
+        """The path's arc length."""
         return self._table.length
 
     def fraction(self, t) -> np.ndarray | float:
@@ -95,6 +96,7 @@ class MotionPath:
         return float(f) if np.ndim(f) == 0 else f
 
     def position(self, t) -> np.ndarray:
+        """The point on the path at time ``t`` (constant speed along the curve)."""
         return self._table.point_at(self.fraction(t))
 
     def tangent(self, t) -> np.ndarray:
@@ -102,6 +104,7 @@ class MotionPath:
         return self._table.tangent_at(self.fraction(t))
 
     def env_values(self, t: float) -> dict[str, float]:
+        """The names a path gives expressions at time ``t``: ``NAME.x``, ``.y``, ``.z``, ``.s`` (fraction travelled), …"""
         f = self.fraction(t)
         p = self._table.point_at(f)
         d = self._table.tangent_at(f)

@@ -160,6 +160,7 @@ class VideoWriter:
         return self
 
     def append(self, image: np.ndarray) -> None:
+        """Add the next frame, an (H, W, 3|4) uint8 image (alpha dropped; odd sizes padded for H.264)."""
         rgb = np.ascontiguousarray(np.asarray(image)[..., :3])
         if self.kind == "gif":
             self._frames.append(rgb)

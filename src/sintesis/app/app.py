@@ -59,6 +59,7 @@ class App:
 
     @property
     def aspect(self) -> float:
+        """The window's width / height."""
         return self.size[0] / self.size[1]
 
     # --- registration (decorators; each returns the function) ---------------
@@ -95,6 +96,7 @@ class App:
         return self.callbacks.add("display", fn)
 
     def on_close(self, fn):
+        """Register ``fn`` to run when the window closes (usable as a decorator)."""
         return self.callbacks.add("close", fn)
 
     # --- GLUT's requests -------------------------------------------------------
@@ -112,22 +114,27 @@ class App:
         return menu
 
     def detach_menu(self, button: str) -> None:
+        """Remove the pop-up menu attached to a mouse button (``glutDetachMenu``)."""
         self.menus.pop(ev.check_button(button), None)
 
     def quit(self) -> None:
+        """Close the window: the close callbacks run and the main loop ends."""
         self.should_close = True
         self.callbacks.call("close")
 
     # --- dispatch (from a window, or from tests) -------------------------------
     def dispatch_key(self, char: str, x: int = 0, y: int = 0) -> bool:
+        """Deliver a key press to the keyboard callback (``glutKeyboardFunc``); returns whether one ran."""
         self.cursor = (int(x), int(y))
         return self.callbacks.call("keyboard", ev.check_char(char), int(x), int(y))
 
     def dispatch_special(self, key: str, x: int = 0, y: int = 0) -> bool:
+        """Deliver a special key (arrows, F1…, ``glutSpecialFunc``)."""
         self.cursor = (int(x), int(y))
         return self.callbacks.call("special", ev.check_special(key), int(x), int(y))
 
     def dispatch_mouse(self, button: str, state: str, x: int, y: int) -> bool:
+        """Deliver a mouse button event (``glutMouseFunc``): opens an attached menu, else calls the callback."""
         ev.check_button(button)
         ev.check_state(state)
         self.cursor = (int(x), int(y))
@@ -145,15 +152,18 @@ class App:
         return self.callbacks.call("mouse", button, state, int(x), int(y))
 
     def dispatch_motion(self, x: int, y: int) -> bool:
+        """Deliver mouse motion: the motion callback with a button held, else the passive one."""
         self.cursor = (int(x), int(y))
         kind = "motion" if self.buttons else "passive_motion"
         return self.callbacks.call(kind, int(x), int(y))
 
     def dispatch_wheel(self, delta: float, x: int = 0, y: int = 0) -> bool:
+        """Deliver a mouse-wheel turn of ``delta`` clicks."""
         self.cursor = (int(x), int(y))
         return self.callbacks.call("wheel", float(delta), int(x), int(y))
 
     def dispatch_reshape(self, width: int, height: int) -> bool:
+        """Deliver a window resize (``glutReshapeFunc``) and ask for a redraw."""
         self._set_size(width, height)
         self.post_redisplay()
         return self.callbacks.call("reshape", *self.size)
@@ -174,6 +184,7 @@ class App:
         return menu.activate(entry)
 
     def close_menu(self) -> None:
+        """Close the open pop-up menu, if any."""
         self.open_menu = None
         self.post_redisplay()
 
@@ -182,6 +193,7 @@ class App:
         return self.timers.run_due(now)
 
     def seconds_to_next_timer(self) -> float | None:
+        """Seconds until the next timer is due (0 if overdue), or None with no timer."""
         due = self.timers.next_due()
         return None if due is None else max(0.0, due - self.clock())
 

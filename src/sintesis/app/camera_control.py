@@ -158,6 +158,7 @@ class CameraControl:
         return self._set(orbit(self.camera, -dx * self.orbit_speed, dy * self.orbit_speed, self.world_up))
 
     def orbit_keys(self, key: str) -> Camera:
+        """Orbit one step for an arrow key (``left``, ``right``, ``up``, ``down``)."""
         steps = {"left": (-1, 0), "right": (1, 0), "up": (0, 1), "down": (0, -1)}
         if key not in steps:
             raise ParameterError(f"orbit key {key!r}: expected left, right, up or down")
@@ -171,6 +172,7 @@ class CameraControl:
         return self._set(zoom(self.camera, self.zoom_step ** float(clicks)))
 
     def pan(self, dx: float, dy: float, viewport_height: int) -> Camera:
+        """Move eye and target together by (dx, dy) pixels in the view plane."""
         return self._set(pan(self.camera, dx, dy, viewport_height))
 
     def view(self, name: str, lo, hi, aspect: float) -> Camera:
@@ -190,9 +192,11 @@ class CameraControl:
         return self._set(self.camera.as_projection("perspective"))
 
     def fit(self, lo, hi, aspect: float) -> Camera:
+        """Fit the camera to the box [lo, hi] at this aspect, keeping its direction."""
         return self._set(self.camera.fit(lo, hi, aspect=aspect), fitted=self.camera.projection == "ortho")
 
     def reset(self) -> Camera:
+        """Back to the camera the control started with."""
         self.mode = "perspective" if self.home.projection == "perspective" else "parallel"
         return self._set(self.home)
 

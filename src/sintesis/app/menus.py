@@ -53,11 +53,13 @@ class Menu:
         self.entries: list[MenuEntry] = []
 
     def add_entry(self, label: str, value: Any = None, action: Callable[[], object] | None = None) -> MenuEntry:
+        """Append an entry (``glutAddMenuEntry``): a label, the value reported, an optional action."""
         e = MenuEntry(str(label), value, action)
         self.entries.append(e)
         return e
 
     def add_submenu(self, label: str, menu: "Menu") -> MenuEntry:
+        """Append a submenu under ``label`` (``glutAddSubMenu``)."""
         if menu is self:
             raise SceneError(f"menu {label!r} cannot contain itself")
         e = MenuEntry(str(label), submenu=menu)
@@ -65,12 +67,14 @@ class Menu:
         return e
 
     def add_separator(self) -> MenuEntry:
+        """Append a separator line."""
         e = MenuEntry("", separator=True)
         self.entries.append(e)
         return e
 
     @property
     def labels(self) -> list[str]:
+        """The labels of the entries (separators left out)."""
         return [e.label for e in self.entries if not e.separator]
 
     def find(self, *labels: str) -> tuple["Menu", MenuEntry]:
@@ -101,12 +105,14 @@ class Menu:
         return None
 
     def choose(self, *labels: str) -> object:
+        """Choose the entry at this label path, as a click would; returns its value."""
         menu, entry = self.find(*labels)
         if entry.submenu is not None:
             raise SceneError(f"menu: {' ▸ '.join(labels)} is a submenu, not an entry")
         return menu.activate(entry)
 
     def walk(self, prefix: tuple[str, ...] = ()) -> Iterable[tuple[tuple[str, ...], MenuEntry]]:
+        """Every entry, submenus included, as (label path, entry)."""
         for e in self.entries:
             if e.separator:
                 continue

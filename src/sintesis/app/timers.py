@@ -30,12 +30,14 @@ class ManualClock:
         return self.now
 
     def advance(self, seconds: float) -> float:
+        """Move the clock forward by ``seconds``; returns the new time."""
         if seconds < 0:
             raise ParameterError(f"a clock cannot go back ({seconds:g} s)")
         self.now += float(seconds)
         return self.now
 
     def advance_ms(self, ms: float) -> float:
+        """Move the clock forward by ``ms`` milliseconds."""
         return self.advance(ms / 1000.0)
 
 
@@ -101,4 +103,5 @@ class TimerQueue:
         return sum(1 for t in self._heap if not t.cancelled)
 
     def clear(self) -> None:
+        """Drop every pending timer."""
         self._heap.clear()

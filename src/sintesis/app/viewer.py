@@ -182,22 +182,28 @@ class Viewer(App):
     # --- state --------------------------------------------------------------
     @property
     def camera(self) -> Camera:
+        """The camera as the user has moved it."""
         return self.control.camera
 
     @property
     def time(self) -> float:
+        """The scene time drawn now, in seconds."""
         return self.clock() - self._time_origin if self.animating else self._time
 
     def bounds(self):
+        """The scene's bounding box at the viewer's time."""
         return self.scene.bounds(items=self.scene.collect(time=self.time))
 
     def projection_matrix(self) -> np.ndarray:
+        """The projection of the current camera at the window's aspect."""
         return self.camera.projection_matrix(self.aspect)
 
     def view_matrix(self) -> np.ndarray:
+        """The view matrix of the current camera (eq 4.1)."""
         return self.camera.view_matrix()
 
     def set_animating(self, on: bool) -> None:
+        """Start or pause the scene's clock."""
         if on == self.animating:
             return
         if on:
@@ -220,6 +226,7 @@ class Viewer(App):
         self._anim_timer = self.timer(FRAME_MS, self._animate, value + 1)
 
     def set_param(self, name: str, value: float) -> float:
+        """Set a scene parameter (clamped to its range) and redraw; returns the value set."""
         v = self.scene.set_param(name, value)
         self._touched.add(name)
         self._broken = False  # the new value may draw
@@ -420,6 +427,7 @@ class Viewer(App):
         self.control.reshape(*self.bounds(), aspect=self.aspect)
 
     def activate(self, menu: Menu, entry) -> object:
+        """Run a menu entry (and note its label on the viewer's output)."""
         self.out(f"menu: {entry.label}")
         return super().activate(menu, entry)
 
@@ -444,6 +452,7 @@ class Viewer(App):
 
     # --- picking and drawing (need a renderer) -------------------------------
     def attach_renderer(self, renderer) -> None:
+        """Use ``renderer`` for drawing and picking."""
         from ..render.picking import picker_for
         self.renderer = renderer
         self.picker = picker_for(renderer)
@@ -473,6 +482,7 @@ class Viewer(App):
 
     @property
     def window_title(self) -> str:
+        """The window's title, with the selected object's name."""
         sel = f" — selected: {self.selection.name}" if self.selection else ""
         return f"{self.title}{sel}"
 
@@ -530,6 +540,7 @@ class Viewer(App):
                            for name, p in self.scene.params.items())
 
     def help_lines(self) -> list[tuple[str, str]]:
+        """The help overlay's rows: (input, what it does)."""
         rows = [("left drag", "orbit"), ("left click", "select"), ("middle drag", "pan"),
                 ("wheel, + / -, PgUp / PgDn", "zoom"), ("arrows", "orbit in steps"),
                 ("Home", "scene camera"), ("End", "fit the whole scene"), ("Insert", "parallel / perspective"),

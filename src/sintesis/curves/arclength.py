@@ -39,6 +39,7 @@ class ArcLengthTable:
 
     @property
     def length(self) -> float:
+        """The curve's total arc length."""
         return float(self.s[-1])
 
     def u_at(self, fraction, iterations: int = 40, tol: float = 1e-12) -> np.ndarray:

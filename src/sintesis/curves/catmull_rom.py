@@ -31,6 +31,7 @@ class CatmullRom(UniformCubic):
         self._setup(ext, M_CR)
 
     def control_polygon(self) -> np.ndarray:
+        """The control points as a polyline (closed curves repeat the first point)."""
         p = self.control_points
         return np.concatenate([p, p[:1]]) if self.closed else p.copy()
 

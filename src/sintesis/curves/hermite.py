@@ -72,6 +72,7 @@ class HermiteSpline(Curve):
 
     @property
     def control_points(self) -> np.ndarray:
+        """The points the spline passes through."""
         return self.points
 
     def _evaluate(self, u: np.ndarray, order: int) -> np.ndarray:

@@ -61,10 +61,12 @@ class Mesh:
     # --- basic facts -------------------------------------------------------
     @property
     def positions(self) -> np.ndarray:
+        """The (N, 3) vertex positions."""
         return self.attributes["position"]
 
     @property
     def vertex_count(self) -> int:
+        """The number of vertices."""
         return len(self.positions)
 
     @property
@@ -73,6 +75,7 @@ class Mesh:
         return self.mode in TRIANGLE_MODES
 
     def has(self, name: str) -> bool:
+        """Whether the mesh has attribute ``name`` (``"normal"``, ``"texcoord"`` …)."""
         return name in self.attributes
 
     def triangles(self) -> np.ndarray:
@@ -108,9 +111,11 @@ class Mesh:
 
     @property
     def triangle_count(self) -> int:
+        """The number of triangles drawn (strips and fans counted as triangles)."""
         return len(self.triangles())
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """The axis-aligned box (lo, hi) of the positions."""
         p = self.positions
         return p.min(axis=0), p.max(axis=0)
 
@@ -221,9 +226,11 @@ class Mesh:
         }
 
     def is_winding_consistent(self) -> bool:
+        """Whether neighbouring faces are wound the same way (Exercise 2.1)."""
         return self.edge_report()["consistent"]
 
     def is_closed(self) -> bool:
+        """Whether every edge is shared by exactly two faces (a closed surface)."""
         return self.edge_report()["closed"]
 
     def transformed(self, matrix: np.ndarray) -> "Mesh":

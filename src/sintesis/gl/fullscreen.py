@@ -47,6 +47,7 @@ class Fullscreen:
         return len(self._vaos)
 
     def release(self) -> None:
+        """Free the vertex arrays."""
         for _, vao in self._vaos.values():
             vao.release()
         self._vaos.clear()

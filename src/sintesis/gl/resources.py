@@ -38,6 +38,7 @@ class GpuMesh:
         self.vaos: dict = {}
 
     def vao(self, program: Program) -> moderngl.VertexArray:
+        """The vertex array binding this mesh's buffers to ``program``'s attributes (made once)."""
         key = id(program.gl)
         v = self.vaos.get(key)
         if v is None:
@@ -86,6 +87,7 @@ class GpuMesh:
 
     def render_instanced(self, program: Program, instance_buffer: moderngl.Buffer, instances: int,
                          mode: int | None = None, layout: Sequence[tuple[str, str]] | None = None) -> None:
+        """Draw ``instances`` copies with per-instance attributes from ``instance_buffer``."""
         from .state import primitive_restart
         if self.restart:
             primitive_restart(True)
@@ -95,6 +97,7 @@ class GpuMesh:
             primitive_restart(False)
 
     def render(self, program: Program, mode: int | None = None, instances: int = 1) -> None:
+        """Draw the mesh with ``program`` (``instances`` copies)."""
         from .state import primitive_restart
         if self.restart:
             primitive_restart(True)
@@ -103,6 +106,7 @@ class GpuMesh:
             primitive_restart(False)
 
     def release(self) -> None:
+        """Free the buffers and vertex arrays."""
         for v in self.vaos.values():
             v.release()
         for b in self.buffers.values():
@@ -121,6 +125,7 @@ class MeshCache:
         self._gpu: dict[int, tuple[weakref.ref, GpuMesh]] = {}
 
     def get(self, mesh: Mesh) -> GpuMesh:
+        """The GPU copy of ``mesh``, uploaded on first use."""
         key = id(mesh)
         hit = self._gpu.get(key)
         if hit is not None and hit[0]() is mesh:
@@ -137,6 +142,7 @@ class MeshCache:
             self._gpu.pop(k)[1].release()
 
     def release(self) -> None:
+        """Free every uploaded mesh."""
         for _, g in self._gpu.values():
             g.release()
         self._gpu.clear()

@@ -87,6 +87,7 @@ class Program:
         _write(self._members[key], value)
 
     def set_if_present(self, key: str, value) -> bool:
+        """Set uniform ``key`` if the program uses it; returns whether it did."""
         m = self._members.get(key)
         if m is None:
             return False
@@ -99,6 +100,7 @@ class Program:
         return m.dimension if isinstance(m, moderngl.Uniform) else None
 
     def attribute(self, key: str):
+        """The active vertex attribute ``key``; a ShaderError if the program has none."""
         m = self._members.get(key)
         if not isinstance(m, moderngl.Attribute):
             raise ShaderError(f"shader program {self.name!r} has no active attribute {key!r}")
@@ -106,9 +108,11 @@ class Program:
 
     @property
     def attributes(self) -> list[str]:
+        """The names of the active vertex attributes."""
         return [k for k, m in self._members.items() if isinstance(m, moderngl.Attribute)]
 
     def bind_block(self, block: str, binding: int) -> bool:
+        """Bind uniform block ``block`` to ``binding``; returns whether the program has it."""
         m = self._members.get(block)
         if isinstance(m, moderngl.UniformBlock):
             m.binding = binding
@@ -116,6 +120,7 @@ class Program:
         return False
 
     def release(self) -> None:
+        """Free the GL program."""
         self.gl.release()
 
 
@@ -153,12 +158,14 @@ class ShaderLibrary:
 
     def build(self, name: str, defines: Mapping[str, object] | None = None,
               varyings: tuple[str, ...] = (), vertex: str | None = SHARED_VERTEX) -> Program:
+        """Preprocess, compile and link the stages of ``name`` with these ``#define``s."""
         sources = {k: preprocess(p, defines, self.search)
                    for k, p in stage_paths(name, self.search, vertex).items()}
         return compile_sources(self.ctx, sources, name, varyings)
 
     def release(self) -> None:
         # A program still in use is only flagged for deletion; unbind it so it really goes.
+        """Free every program the library made."""
         from . import _glcalls
         _glcalls.lib().glUseProgram(0)
         for p in self._cache.values():

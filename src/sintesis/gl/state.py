@@ -62,6 +62,7 @@ class Stencil:
                 raise ParameterError(f"stencil op {op!r}: expected one of {', '.join(glc.OPS)}")
 
     def apply(self) -> None:
+        """Enable the stencil test with these settings."""
         glc.lib().glEnable(glc.STENCIL_TEST)
         self.set_parameters()
 

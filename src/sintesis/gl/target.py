@@ -195,18 +195,22 @@ class RenderTarget:
 
     @property
     def width(self) -> int:
+        """Width in pixels."""
         return self.size[0]
 
     @property
     def height(self) -> int:
+        """Height in pixels."""
         return self.size[1]
 
     def use(self) -> None:
+        """Draw into this target from now on (its whole area)."""
         self._resolved = False  # drawing may follow
         self.fbo.use()
         self.ctx.viewport = (0, 0, *self.size)
 
     def clear(self, color=(0.0, 0.0, 0.0, 1.0), depth: float = 1.0, stencil: int = 0) -> None:
+        """Clear colour, depth and stencil."""
         self.use()
         c = tuple(color) + (1.0,) * (4 - len(color))
         self.fbo.clear(*c, depth=depth)
@@ -278,6 +282,7 @@ class RenderTarget:
         return staging[::-1].copy() if copy else staging[::-1]
 
     def release(self) -> None:
+        """Free the framebuffer and its attachments."""
         flipped = self.__dict__.pop("_top_down", None)
         if flipped is not None:
             flipped[1].release()
@@ -317,6 +322,7 @@ class AllAttachments:
 
     @property
     def color_mask(self):
+        """The framebuffer's colour write mask."""
         return self._fbo.color_mask
 
     @color_mask.setter
@@ -378,6 +384,7 @@ class MultiTarget:
         return np.frombuffer(raw, np.float32).reshape(h, w)
 
     def release(self) -> None:
+        """Free the framebuffer and its textures."""
         unbind_before_delete(self.ctx, (self.framebuffer.glo,))
         for o in (self.framebuffer, *self.textures, self.depth):
             o.release()

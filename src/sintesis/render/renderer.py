@@ -126,10 +126,12 @@ class Renderer:
     # --- lifetime ----------------------------------------------------------
     @property
     def size(self) -> tuple[int, int]:
+        """(width, height) of the images drawn."""
         return self.target.size
 
     @property
     def samples(self) -> int:
+        """The multisample count obtained (the driver may give fewer than asked)."""
         return self.target.samples
 
     def resize(self, width: int, height: int, samples: int | None = None) -> None:
@@ -242,6 +244,7 @@ class Renderer:
         return frames
 
     def draw_frame(self, frame: Frame) -> None:
+        """Draw one view: the techniques' stages, the opaque, transparent and wireframe objects."""
         ctx = self.ctx
         frame.target.use()
         ctx.viewport = frame.viewport

@@ -46,6 +46,7 @@ class Camera:
         self.validate()
 
     def validate(self) -> None:
+        """Raise a ParameterError if the camera cannot make a view (eye on target, near ≥ far …)."""
         d = np.subtract(self.target, self.eye)
         if np.linalg.norm(d) == 0:
             raise ParameterError("camera: eye and target are the same point")
@@ -76,6 +77,7 @@ class Camera:
         return cached[1].copy()
 
     def projection_matrix(self, aspect: float) -> np.ndarray:
+        """The projection matrix (eq 4.2 or 4.3) at this width / height ``aspect``."""
         if self.projection == "perspective":
             return T.perspective(np.radians(self.fovy), aspect, self.near, self.far)
         if self.left is not None:
@@ -85,9 +87,11 @@ class Camera:
 
     @property
     def distance(self) -> float:
+        """Distance from the eye to the target."""
         return float(np.linalg.norm(np.subtract(self.eye, self.target)))
 
     def with_(self, **changes) -> "Camera":
+        """A copy with some fields changed, checked as a new camera: ``cam.with_(fovy=30)``."""
         return replace(self, **changes)
 
     def fit(self, lo, hi, aspect: float = 1.0, margin: float = 1.05) -> "Camera":

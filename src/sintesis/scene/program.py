@@ -154,6 +154,7 @@ class Program(Tracked):
 
     @property
     def label(self) -> str:
+        """How messages name the program."""
         return f"program {self.name!r}" if self.name else "program"
 
     @property

@@ -97,10 +97,12 @@ class CubeMap:
 
     @property
     def size(self) -> int:
+        """Each face's side in texels."""
         return int(self.faces.shape[1])
 
     @property
     def channels(self) -> int:
+        """Channels per texel."""
         return int(self.faces.shape[3])
 
     def face(self, name: str) -> np.ndarray:

@@ -122,14 +122,17 @@ class Texture2D:
 
     @property
     def width(self) -> int:
+        """Width in texels."""
         return int(self.image.shape[1])
 
     @property
     def height(self) -> int:
+        """Height in texels."""
         return int(self.image.shape[0])
 
     @property
     def channels(self) -> int:
+        """Channels per texel (1–4)."""
         return int(self.image.shape[2])
 
     def with_sampler(self, **sampler) -> "Texture2D":
@@ -163,6 +166,7 @@ class Texture3D:
 
     @property
     def channels(self) -> int:
+        """Channels per texel (1–4)."""
         return int(self.volume.shape[3])
 
 

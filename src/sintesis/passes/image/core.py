@@ -215,12 +215,15 @@ class Pass:
     wrap = "clamp"
 
     def output_size(self, size: tuple[int, int]) -> tuple[int, int]:
+        """The size of the pass's output for an input of ``size``."""
         return size
 
     def apply(self, gl: ImageGL, sources: Sequence[Texture], out: Surface, pool: SurfacePool) -> None:
+        """Run the pass: draw ``sources`` into ``out`` (temporaries from ``pool``)."""
         raise NotImplementedError
 
     def describe(self) -> str:
+        """One line naming the pass and its settings."""
         return self.name
 
 

@@ -96,6 +96,7 @@ class UserShader(Pass):
         return [f for f in self.source.files if f.is_file()]
 
     def describe(self) -> str:
+        """One line naming the shader."""
         return f"shader {self.label}"
 
     def _program(self, gl: ImageGL):
@@ -130,6 +131,7 @@ class UserShader(Pass):
         return out
 
     def apply(self, gl, sources, out, pool):
+        """Run the reader's fragment shader over the source image into ``out``."""
         prog = self._program(gl)
         src = sources[0]
         size = (src.width, src.height)
