@@ -11,6 +11,9 @@ Generated pages (never written into ``docs/``):
   the sources' own citations ("Listing 7.2") and ``FEATURES.md``.
 - ``reference/scene-file.md`` (``docs/gen_schema.py``), ``reference/cli.md`` (the
   CLI's parser), ``api/*.md`` (mkdocstrings over the public modules), ``changelog.md``.
+- ``notebooks/<name>.md`` — each example notebook run here (nbclient) and shown with its outputs,
+  images as ``notebooks/<name>/cellNN-K.png`` (without GL or nbclient, or with
+  ``SINTESIS_DOCS_NOTEBOOKS=source``, the cells alone, with a note).
 
 Macros a page may use, ``{{ name(args) }}`` with Python literal arguments (``\\{{`` writes the braces):
 
@@ -522,19 +525,108 @@ def m_cli_help(ctx, command: str):
     raise LookupError(f"no subcommand {command!r}")
 
 
+def notebook_paths() -> list[Path]:
+    return sorted((ROOT / "examples" / "notebooks").glob("*.ipynb"))
+
+
+def _notebook_title(nb, path: Path) -> tuple[str, str]:
+    first = next((c.source for c in nb.cells if c.cell_type == "markdown"), "")
+    title = first.splitlines()[0].lstrip("# ").strip() if first else path.stem
+    return title, " ".join(first.splitlines()[1:]).strip()
+
+
 def m_notebooks(ctx):
     import nbformat
     out = []
-    for nb_path in sorted((ROOT / "examples" / "notebooks").glob("*.ipynb")):
+    for nb_path in notebook_paths():
         nb = nbformat.read(nb_path, as_version=4)
-        first = next((c.source for c in nb.cells if c.cell_type == "markdown"), "")
-        title = first.splitlines()[0].lstrip("# ").strip() if first else nb_path.stem
-        body = " ".join(first.splitlines()[1:]).strip()
-        out += [f"## {title}", "", f"`examples/notebooks/{nb_path.name}` — {len(nb.cells)} cells.", "",
+        title, body = _notebook_title(nb, nb_path)
+        out += [f"## [{title}]({ctx['rel'](f'notebooks/{nb_path.stem}.md')})", "",
+                f"`examples/notebooks/{nb_path.name}` — {len(nb.cells)} cells, shown with their outputs.", "",
                 body, ""]
     if not out:
         raise LookupError("no notebooks in examples/notebooks/")
     return "\n".join(out)
+
+
+def _run_notebook(path: Path):
+    """The notebook executed here (its outputs filled in), or (the notebook as stored, why not)."""
+    import nbformat
+    nb = nbformat.read(path, as_version=4)
+    if os.environ.get("SINTESIS_DOCS_NOTEBOOKS") == "source":
+        return nb, "SINTESIS_DOCS_NOTEBOOKS=source"
+    try:
+        import nbclient
+        from sintesis.gl.context import get_context
+        get_context()
+    except Exception as exc:  # no nbclient or no GL: the cells without their outputs
+        return nb, f"cannot run notebooks here ({exc})"
+    # Run once per version of the notebook and of the sources: a rebuild reuses the outputs.
+    import hashlib
+    h = hashlib.sha256(path.read_bytes())
+    for f in sorted((ROOT / "src" / "sintesis").rglob("*")):
+        if f.suffix in (".py", ".glsl") or f.parent.name == "data":
+            h.update(f.relative_to(ROOT).as_posix().encode() + f.read_bytes())
+    for f in sorted((ROOT / "examples" / "scenes").rglob("*.toml")):
+        h.update(f.read_bytes())
+    cache = Path(os.environ.get("SINTESIS_CACHE") or ROOT / ".cache") / "docs-notebooks"
+    cached = cache / f"{path.stem}-{h.hexdigest()[:16]}.ipynb"
+    if cached.is_file():
+        return nbformat.read(cached, as_version=4), None
+    try:
+        nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
+                                resources={"metadata": {"path": str(path.parent)}}).execute()
+    except Exception as exc:
+        log.warning(f"examples/notebooks/{path.name}: running it for the docs failed: "
+                    f"{str(exc).strip().splitlines()[-1] if str(exc).strip() else type(exc).__name__}")
+        return nb, "it failed to run"
+    cache.mkdir(parents=True, exist_ok=True)
+    for old in cache.glob(f"{path.stem}-*.ipynb"):
+        old.unlink()
+    nbformat.write(nb, cached)
+    return nb, None
+
+
+def notebook_page(path: Path) -> tuple[str, dict[str, bytes]]:
+    """A notebook as a page with its outputs (images as files beside it): (markdown, {uri: png bytes})."""
+    import base64
+    nb, why = _run_notebook(path)
+    title, _ = _notebook_title(nb, path)
+    images: dict[str, bytes] = {}
+    lines = []
+    if why:
+        log.info(f"examples/notebooks/{path.name}: shown without outputs ({why})")
+        lines += ['!!! note "Outputs"', f"    This build could not run the notebook ({why}): its cells are shown "
+                  "without their outputs.", ""]
+    lines += [f"`examples/notebooks/{path.name}` — run it with `jupyter lab examples/notebooks/` "
+              "(see [Notebooks](../notebooks.md)).", ""]
+    for i, cell in enumerate(nb.cells):
+        if cell.cell_type == "markdown":
+            lines += [cell.source, ""]
+            continue
+        if cell.cell_type != "code":
+            continue
+        lines += ["```python", cell.source.rstrip(), "```", ""]
+        for k, out in enumerate(cell.get("outputs", [])):
+            kind = out.get("output_type")
+            data = out.get("data", {})
+            if kind == "stream" and out.get("text", "").strip():
+                lines += ["```text", out["text"].rstrip(), "```", ""]
+            elif kind in ("execute_result", "display_data"):
+                if "image/png" in data:
+                    uri = f"notebooks/{path.stem}/cell{i:02d}-{k}.png"
+                    images[uri] = base64.b64decode(data["image/png"])
+                    lines += [f"![output of cell {i}]({path.stem}/cell{i:02d}-{k}.png)", ""]
+                elif "text/html" in data and "<video" in data["text/html"]:
+                    lines += [data["text/html"], ""]
+                elif "text/plain" in data:
+                    lines += ["```text", data["text/plain"].rstrip(), "```", ""]
+            elif kind == "error":
+                lines += ["```text", f"{out.get('ename')}: {out.get('evalue')}", "```", ""]
+    text = "\n".join(lines)
+    if not text.lstrip().startswith("#"):
+        text = f"# {title}\n\n" + text
+    return text, images
 
 
 def _table(header: tuple[str, ...], rows) -> str:
@@ -651,6 +743,14 @@ def expand(markdown: str, src_uri: str) -> str:
 
 def on_config(config):
     nav = config.get("nav") or []
+    for i, section in enumerate(nav):
+        if isinstance(section, dict) and section.get("Notebooks") == "notebooks.md":
+            import nbformat
+            pages = []
+            for p in notebook_paths():
+                title, _ = _notebook_title(nbformat.read(p, as_version=4), p)
+                pages.append({title: f"notebooks/{p.stem}.md"})
+            nav[i] = {"Notebooks": ["notebooks.md"] + pages}
     for section in nav:
         if isinstance(section, dict) and "Reference" in section:
             for i, item in enumerate(section["Reference"]):
@@ -674,6 +774,10 @@ def on_files(files: Files, config) -> Files:
     }
     for m in api_modules():
         generated[f"api/{m}.md"] = api_page(m)
+    notebook_images: dict[str, bytes] = {}
+    for p in notebook_paths():
+        generated[f"notebooks/{p.stem}.md"], found = notebook_page(p)
+        notebook_images.update(found)
     for uri, text in generated.items():
         if files.get_file_from_path(uri) is not None:
             log.warning(f"docs/{uri} is generated at build time: remove the file from docs/")
@@ -681,6 +785,8 @@ def on_files(files: Files, config) -> Files:
         files.append(File.generated(config, uri, content=text))
     for eid, path in _images.items():
         files.append(File.generated(config, f"gallery/{eid}.png", abs_src_path=str(path)))
+    for uri, data in notebook_images.items():
+        files.append(File.generated(config, uri, content=data))
     for name in undocumented():
         log.warning(f"public API without a docstring: {name}")
     for key in gen_schema.stale_descriptions():

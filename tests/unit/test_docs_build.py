@@ -209,3 +209,17 @@ def test_the_scene_methods_new_users_look_for_are_in_the_api_reference(site):
     index = (site / "api" / "index.html").read_text(encoding="utf-8")
     for name in ("render_animation", "VideoWriter", "animation_frames"):
         assert name in index, name
+
+
+def test_the_notebook_pages_show_their_outputs(site):
+    from sintesis.gl.context import get_context
+    try:
+        get_context()
+    except Exception:
+        pytest.skip("no GL here: the notebook pages show their cells without outputs")
+    for stem in ("01-transforms-and-camera", "02-lighting", "05-animation"):
+        page = (site / "notebooks" / f"{stem}.html").read_text(encoding="utf-8")
+        pngs = sorted((site / "notebooks" / stem).glob("*.png"))
+        assert pngs and all(p.stat().st_size > 500 for p in pngs), stem
+        assert f'src="{stem}/{pngs[0].name}"' in page, stem
+    assert "<video" in (site / "notebooks" / "05-animation.html").read_text(encoding="utf-8")
