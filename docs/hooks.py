@@ -246,6 +246,14 @@ def api_index() -> str:
     return "\n".join(lines) + "\n"
 
 
+def _has_doc(obj) -> bool:
+    """A docstring written for it (a dataclass's generated ``Name(field: type, …)`` is not one)."""
+    doc = (getattr(obj, "__doc__", None) or "").strip()
+    if inspect.isclass(obj) and doc.startswith(f"{obj.__name__}(") and "__dataclass_fields__" in vars(obj):
+        return False
+    return bool(doc)
+
+
 def _undocumented_members(cls) -> list[str]:
     """A public class's own public methods and properties without a docstring (they would not be shown)."""
     out = []
@@ -265,7 +273,7 @@ def undocumented() -> list[str]:
     missing = []
     for name in sintesis.__all__:
         obj = getattr(sintesis, name)
-        if not inspect.getdoc(obj):
+        if not _has_doc(obj):
             missing.append(f"sintesis.{name}")
         if inspect.isclass(obj):
             missing += _undocumented_members(obj)
@@ -282,7 +290,7 @@ def undocumented() -> list[str]:
                          and getattr(o, "__module__", None) == sub.__name__]
             for n in names:
                 obj = getattr(sub, n, None)
-                if (inspect.isfunction(obj) or inspect.isclass(obj)) and not (obj.__doc__ or "").strip():
+                if (inspect.isfunction(obj) or inspect.isclass(obj)) and not _has_doc(obj):
                     missing.append(f"{sub.__name__}.{n}")
                 if inspect.isclass(obj):
                     missing += _undocumented_members(obj)

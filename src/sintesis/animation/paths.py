@@ -43,6 +43,13 @@ EXTRAPOLATIONS = ("hold", "loop", "pingpong")
 
 @dataclass
 class MotionPath:
+    """Motion along a curve through ``points`` at constant speed (section 12.2): ``[[animation.paths]]``.
+
+    ``curve`` is ``"catmull-rom"`` (through the points) or ``"bspline"``; one pass takes ``duration``
+    seconds from ``start``; outside it the motion holds, loops or ping-pongs (``extrapolate``).
+    Expressions see ``NAME.x``, ``NAME.y``, ``NAME.z`` and ``NAME.s`` (:meth:`env_values`).
+    """
+
     points: np.ndarray
     curve: str = "catmull-rom"
     closed: bool = False

@@ -37,6 +37,8 @@ MAX_DEPTH = 8
 
 @dataclass
 class MenuEntry:
+    """One entry of a pop-up menu: a label, the value reported, an action, or a submenu (or a separator)."""
+
     label: str
     value: Any = None
     action: Callable[[], object] | None = None

@@ -142,6 +142,8 @@ def scaled_scene(scene):
 
 @dataclass
 class Entry:
+    """One gallery entry: a figure, listing or exercise of the book, drawn by ``func``, with its SPEC rows."""
+
     id: str
     title: str
     func: Callable[[], np.ndarray]

@@ -82,6 +82,8 @@ class Renderer:
     techniques : the techniques the renderer runs (:data:`sintesis.passes.TECHNIQUES` by default),
         in order within each stage.
 
+    Notes
+    -----
     Threads: a renderer (like its OpenGL context) belongs to the thread that made it. Using it
     from another thread raises a :class:`~sintesis.errors.ContextError`; make one renderer per
     thread, or hand frames to one thread that draws them all. After :meth:`release` (or the end

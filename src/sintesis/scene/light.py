@@ -30,6 +30,20 @@ def _vec(v, name: str, n: int = 3) -> tuple[float, ...]:
 
 @dataclass
 class Light:
+    """A light (chapter 5): directional, point or spot, with its ambient, diffuse and specular colours.
+
+    Parameters
+    ----------
+    type : ``"directional"``, ``"point"`` or ``"spot"``.
+    position : where a point or spot light is (world space).
+    direction : the way a directional or spot light's rays travel, into the scene.
+    La, Ld, Ls : ambient, diffuse and specular intensities (RGB).
+    attenuation : (a, b, c) of 1 / (a + b·d + c·d²), for point and spot lights.
+    cutoff : a spot's half-angle, in degrees; ``exponent`` its fall-off.
+    expressions : expression components of position or direction, evaluated each frame
+        (``{"position": [0, "5 * cos(time)", 0]}``).
+    """
+
     type: str = "directional"
     position: tuple[float, float, float] = (0.0, 10.0, 10.0)
     direction: tuple[float, float, float] = (0.0, -1.0, -1.0)

@@ -117,6 +117,8 @@ class Scene(Tracked):
     fit : place the camera so that every object is in view, each frame (None: only when no camera is given).
     default_light : draw a scene that has no lights with :func:`default_light` (True by default).
 
+    Notes
+    -----
     The other fields are what a scene file's sections give (views, post-processing, techniques).
     """
 
