@@ -31,7 +31,10 @@ in degrees, that turn the camera the same way.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Sequence
+from typing import TYPE_CHECKING, Any, Sequence
+
+if TYPE_CHECKING:
+    from .scene.scene import Scene
 
 import numpy as np
 
@@ -117,7 +120,7 @@ def _as_image(obj) -> np.ndarray:
     return np.ascontiguousarray(a)
 
 
-def show(image, scale: int = 1, labels: Sequence[str] | None = None, cols: int | None = None) -> Shown:
+def show(image: Any, scale: int = 1, labels: Sequence[str] | None = None, cols: int | None = None) -> Shown:
     """Wrap an image (or several) so that a notebook displays it inline.
 
     Parameters
@@ -181,7 +184,7 @@ class ShownVideo:
         return f"<sintesis video {self.mimetype}, {len(self.data)} bytes>"
 
 
-def show_video(source, frames=None, fps: float | None = None, size: tuple[int, int] | None = None,
+def show_video(source: Any, frames: Any = None, fps: float | None = None, size: tuple[int, int] | None = None,
                format: str = "mp4", width: int | None = None) -> ShownVideo:
     """Show an animation inline: a scene's frames, a list of images, or a video file.
 
@@ -254,7 +257,7 @@ class Interactive:
     drawn, RGBA uint8. :meth:`update` draws again; :meth:`close` frees the renderer.
     """
 
-    def __init__(self, scene, width: int | None = None, height: int | None = None, time: float = 0.0,
+    def __init__(self, scene: "Scene", width: int | None = None, height: int | None = None, time: float = 0.0,
                  orbit: bool = True):
         from .render.renderer import Renderer, check_size
         from .scene.scene import Scene
@@ -359,7 +362,7 @@ class Interactive:
         return f"<sintesis interact: {len(self.scene.params)} parameters>"
 
 
-def interact(scene, width: int | None = None, height: int | None = None, time: float = 0.0,
+def interact(scene: "Scene", width: int | None = None, height: int | None = None, time: float = 0.0,
              orbit: bool = True) -> Interactive:
     """Show ``scene`` in a notebook with a slider per ``[params]`` entry, drawn again as one moves.
 

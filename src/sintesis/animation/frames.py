@@ -13,7 +13,10 @@ import sys
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable, Iterator
+from typing import TYPE_CHECKING, Any, Callable, Iterable, Iterator
+
+if TYPE_CHECKING:
+    from ..scene.scene import Scene
 
 import numpy as np
 
@@ -150,7 +153,7 @@ def render_frames(job: FrameJob, frames: FrameRange, output: str | Path, resume:
     return report
 
 
-def _python_job(scene, fps, size, samples) -> FrameJob:
+def _python_job(scene: Any, fps: float | None, size: tuple[int, int] | None, samples: int | None) -> FrameJob:
     from ..scene.scene import Scene
     from ..errors import ParameterError
     if not isinstance(scene, Scene):
@@ -165,7 +168,7 @@ def _python_job(scene, fps, size, samples) -> FrameJob:
     return FrameJob(str(scene.source or "<python>"), (), False, size, samples, check_fps(fps))
 
 
-def render_animation(scene, output: str | Path, frames=None, fps: float | None = None,
+def render_animation(scene: "Scene", output: str | Path, frames: "int | range | str | FrameRange | None" = None, fps: float | None = None,
                      size: tuple[int, int] | None = None, samples: int | None = None,
                      progress: bool | None = None, resume: bool = False) -> Report:
     """Render an animation of ``scene`` to a video (MP4, WebM, GIF) or an image sequence, as ``sintesis render --frames``.
@@ -195,7 +198,7 @@ def render_animation(scene, output: str | Path, frames=None, fps: float | None =
     return render_frames(job, rng, output, resume=resume, progress=progress, scene=scene)
 
 
-def animation_frames(scene, frames=None, fps: float | None = None, size: tuple[int, int] | None = None,
+def animation_frames(scene: "Scene", frames: "int | range | str | FrameRange | None" = None, fps: float | None = None, size: tuple[int, int] | None = None,
                      samples: int | None = None, progress: bool | None = False) -> Iterator[np.ndarray]:
     """The images of an animation of ``scene``, one RGBA uint8 (H, W, 4) array per frame, in order.
 

@@ -259,7 +259,7 @@ class Mesh:
         return Mesh(attrs, idx, "triangles")
 
 
-def as_mesh(obj, name: str = "") -> Mesh:
+def as_mesh(obj: object, name: str = "") -> Mesh:
     """A :class:`Mesh` from what the ecosystem calls a mesh; a Mesh is returned as it is.
 
     Accepted: a ``trimesh.Trimesh`` (its UV coordinates and vertex colours kept), a

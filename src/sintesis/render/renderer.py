@@ -146,7 +146,7 @@ class Renderer:
         self.target.release()
         self.target = RenderTarget(self.ctx, int(width), int(height), s)
 
-    def technique_state(self, technique) -> Any:
+    def technique_state(self, technique: Any) -> Any:
         """``technique``'s GPU state for this renderer, made by its ``create_state`` on first use."""
         st = self._technique_states.get(id(technique))
         if st is None:
@@ -344,7 +344,7 @@ class Renderer:
         return self.user_programs.get(user, {"MAX_LIGHTS": 16}, depth_only=True)
 
     def draw_item(self, item: DrawItem, frame: Frame, program: Program | None = None,
-                  model: np.ndarray | None = None, color=None, uniforms: Mapping[str, Any] | None = None,
+                  model: np.ndarray | None = None, color: Sequence[float] | None = None, uniforms: Mapping[str, Any] | None = None,
                   mode: int | None = None, instances: int = 1, defines: Mapping[str, Any] | None = None,
                   **state) -> None:
         """Draw one item with the frame's camera; ``state`` is this draw's own GL state (:meth:`state`).
@@ -374,7 +374,7 @@ class Renderer:
             self.ctx.viewport = frame.viewport
             gpu.render(prog, mode=mode, instances=instances)
 
-    def set_material_uniforms(self, prog: Program, item: DrawItem, frame: Frame, color=None) -> None:
+    def set_material_uniforms(self, prog: Program, item: DrawItem, frame: Frame, color: Sequence[float] | None = None) -> None:
         """The uniforms every material program may use: camera, colour, Phong terms, textures, techniques."""
         m = item.material
         prog.set_if_present("view", frame.view)

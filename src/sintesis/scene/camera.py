@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import transforms as T
 from ..errors import ParameterError
@@ -94,7 +95,7 @@ class Camera:
         """A copy with some fields changed, checked as a new camera: ``cam.with_(fovy=30)``."""
         return replace(self, **changes)
 
-    def fit(self, lo, hi, aspect: float = 1.0, margin: float = 1.05) -> "Camera":
+    def fit(self, lo: "ArrayLike", hi: "ArrayLike", aspect: float = 1.0, margin: float = 1.05) -> "Camera":
         """The same view direction, moved and sized so the box [lo, hi] is whole in view.
 
         The target moves to the box's centre. A perspective camera's eye moves

@@ -22,13 +22,16 @@ from __future__ import annotations
 
 from dataclasses import InitVar, dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import TYPE_CHECKING, Any, Callable, Mapping
 
 import numpy as np
 
 from ..errors import SceneError, ShaderError, SintesisError
 from ..glsl import SHADER_DIR, Source, declarations, preprocess, preprocess_text
 from .revision import Tracked
+
+if TYPE_CHECKING:
+    from ..geometry.mesh import Mesh
 
 BOOK_DIR = SHADER_DIR / "book"
 BOOK_PREFIX = "book:"
@@ -170,7 +173,7 @@ class Program(Tracked):
         """Vertex input name → the mesh attribute it reads."""
         return {name: ATTRIBUTES[name] for name in self.inputs}
 
-    def check_mesh(self, mesh, what: str = "") -> None:
+    def check_mesh(self, mesh: "Mesh", what: str = "") -> None:
         """Refuse a mesh that lacks an attribute the vertex shader reads (position always exists)."""
         for name, attr in self.attributes_needed().items():
             if attr != "position" and not mesh.has(attr):
