@@ -174,3 +174,10 @@ def test_python_dash_m_sintesis_help():
     out = subprocess.run([sys.executable, "-m", "sintesis", "--help"], capture_output=True, text=True, env=env,
                          timeout=120)
     assert out.returncode == 0 and "usage: sintesis" in out.stdout and "render" in out.stdout
+
+
+@pytest.mark.parametrize("time", ["x", float("nan"), float("inf"), None])
+def test_render_times_must_be_finite_numbers(time):
+    with Renderer(8, 8) as r:
+        with pytest.raises(ParameterError, match="time must be a finite number"):
+            r.render(Scene(), time=time)

@@ -124,3 +124,26 @@ def test_scene_frames_and_walk():
 
 def test_every_python_api_error_here_is_a_sintesis_error():
     assert issubclass(ParameterError, SintesisError) and issubclass(SceneError, SintesisError)
+
+
+@pytest.mark.parametrize("make,words", [
+    (lambda: sintesis.Camera(fov=30), "unknown argument 'fov' (did you mean 'fovy'?)"),
+    (lambda: Material(colour=(1, 0, 0)), "unknown argument 'colour' (did you mean 'color'?)"),
+    (lambda: Node(mesh_=1), "unknown argument 'mesh_' (did you mean 'mesh'?)"),
+    (lambda: sintesis.Camera().with_(fov=3), "did you mean 'fovy'?"),
+    (lambda: Node(*range(12)), "12 positional arguments"),
+    (lambda: sintesis.Camera(eye="abc"), "camera eye: expected 3 finite numbers"),
+    (lambda: sintesis.Camera(fovy=None), "camera fovy: expected a finite number"),
+    (lambda: Node("a", children=[1]), "a: children: expected Node objects"),
+    (lambda: Scene(lights=[1]), "Scene lights: expected Light objects"),
+    (lambda: Scene(background="nope"), "unknown colour name 'nope'"),
+    (lambda: sintesis.load_scene(None), "expected the path of a scene file"),
+])
+def test_argument_mistakes_are_one_line_with_a_suggestion(make, words):
+    with pytest.raises(SintesisError) as info:
+        make()
+    assert words in one_line(info)
+
+
+def test_scene_background_takes_colour_names():
+    assert Scene(background="black").background == (0.0, 0.0, 0.0)

@@ -113,7 +113,7 @@ class Renderer:
         self._sorted: "weakref.WeakKeyDictionary[Scene, tuple]" = weakref.WeakKeyDictionary()
         self._released = False
 
-    def _check_usable(self, scene: Any = False) -> None:
+    def _check_usable(self, scene: Any = False, time: Any = 0.0) -> None:
         """A released renderer, another thread, or a scene that is not a Scene: one line each."""
         if self._released:
             raise ContextError("this Renderer was released (release() or the end of its with block); "
@@ -121,6 +121,9 @@ class Renderer:
         if threading.get_ident() != self._thread:
             raise ContextError("a Renderer is used from the thread that made it (its OpenGL context is that "
                                "thread's); make one Renderer per thread")
+        if not isinstance(time, (int, float, np.integer, np.floating)) or isinstance(time, bool) or \
+                not math.isfinite(time):
+            raise ParameterError(f"render: time must be a finite number of seconds, got {time!r}")
         if scene is not False and not isinstance(scene, Scene):
             raise ParameterError(f"render: expected a sintesis Scene (sintesis.load_scene(path) or Scene(...)), "
                                  f"got {'None' if scene is None else type(scene).__name__}")
@@ -185,7 +188,7 @@ class Renderer:
         ``copy=False``: a view of the renderer's readback buffer, overwritten by the next
         frame, instead of a fresh array (see :meth:`RenderTarget.read`).
         """
-        self._check_usable(scene)
+        self._check_usable(scene, time)
         try:
             self.draw(scene, time, overrides, camera)
             post = [t for t in self._stages[stages.POST] if t.active(scene)]
@@ -210,7 +213,7 @@ class Renderer:
     def draw(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
              camera: Camera | None = None, target: RenderTarget | None = None) -> list[Frame]:
         """Draw into ``target`` (the renderer's own by default) without reading back; return the frames drawn."""
-        self._check_usable(scene)
+        self._check_usable(scene, time)
         target = target or self.target
         frames = self.frames(scene, time, overrides, camera, target)
         target.clear(tuple(scene.background) + (1.0,))

@@ -9,10 +9,12 @@ from numpy.typing import ArrayLike
 
 from .. import transforms as T
 from ..errors import ParameterError
+from .arguments import checked_init
 
 PROJECTIONS = ("perspective", "ortho")
 
 
+@checked_init
 @dataclass
 class Camera:
     """A camera in the book's terms: eye, target (the point looked at), up.
@@ -40,10 +42,21 @@ class Camera:
         if self.projection not in PROJECTIONS:
             raise ParameterError(f"camera projection {self.projection!r}: expected 'perspective' or 'ortho'")
         for k in ("eye", "target", "up"):
-            a = np.asarray(getattr(self, k), dtype=np.float64).reshape(-1)
+            try:
+                a = np.asarray(getattr(self, k), dtype=np.float64).reshape(-1)
+            except (TypeError, ValueError):
+                a = np.empty(0)
             if a.shape != (3,) or not np.all(np.isfinite(a)):
                 raise ParameterError(f"camera {k}: expected 3 finite numbers, got {getattr(self, k)!r}")
             setattr(self, k, tuple(float(x) for x in a))
+        for k in ("fovy", "near", "far", "ortho_height", "left", "right", "bottom", "top"):
+            v = getattr(self, k)
+            if v is None and k in ("left", "right", "bottom", "top"):
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)) or np.isnan(v) or \
+                    (k != "far" and not np.isfinite(v)):
+                raise ParameterError(f"camera {k}: expected a finite number, got {v!r}")
+            setattr(self, k, float(v))
         self.validate()
 
     def validate(self) -> None:

@@ -15,6 +15,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from ..errors import ParameterError
+from .arguments import checked_init
 
 LIGHT_TYPES = ("directional", "point", "spot")
 
@@ -28,6 +29,7 @@ def _vec(v, name: str, n: int = 3) -> tuple[float, ...]:
     return tuple(float(x) for x in a)
 
 
+@checked_init
 @dataclass
 class Light:
     """A light (chapter 5): directional, point or spot, with its ambient, diffuse and specular colours.

@@ -203,6 +203,8 @@ def load_scene(path: str | Path, overrides: Iterable[str] | Mapping[str, Any] | 
     string alone is one override), or a mapping ``{"crane.turn": 30}``.
     """
     overrides = override_strings(overrides)
+    if not isinstance(path, (str, Path)):
+        raise SceneError(f"load_scene: expected the path of a scene file, got {type(path).__name__}")
     path = Path(path)
     files: list[Path] = []
     raw = read_with_base(path, allow_outside, files=files)

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
+from .arguments import checked_init
 from .revision import Tracked, TrackedDict
 from .sections import OBJECT_SECTIONS, convert_features
 
@@ -88,6 +89,7 @@ def _rgb(v, name: str) -> tuple[float, float, float]:
     return tuple(float(x) for x in a[:3])
 
 
+@checked_init
 @dataclass
 class Material(Tracked):
     """How a surface is shaded: the same keys, and the same meaning, as a scene file's ``material`` table.

@@ -20,6 +20,7 @@ import numpy as np
 from .. import transforms as T
 from ..errors import MeshError, ParameterError, SceneError
 from ..geometry.mesh import Mesh, as_mesh
+from .arguments import checked_init
 from .expressions import value
 from .material import Material
 from .revision import Tracked
@@ -128,6 +129,7 @@ def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.n
     return m.astype(np.float32)
 
 
+@checked_init
 @dataclass(eq=False)
 class Node(Tracked):
     """A scene-graph node: a mesh drawn with a material, placed by a transform relative to its parent.
@@ -173,8 +175,12 @@ class Node(Tracked):
             else:
                 raise ParameterError(f"{self.__dict__.get('name') or 'node'}: material: expected a Material or a "
                                      f"Table 5.1 name such as 'ruby', got a {type(value).__name__}")
-        elif name == "children" and not isinstance(value, list):
-            value = list(value)
+        elif name == "children":
+            value = list(value) if not isinstance(value, list) else value
+            bad = [c for c in value if not isinstance(c, Node)]
+            if bad:
+                raise ParameterError(f"{self.__dict__.get('name') or 'node'}: children: expected Node objects, "
+                                     f"got a {type(bad[0]).__name__}")
         super().__setattr__(name, value)
 
     def local_matrix(self, env: Mapping[str, float] | None = None) -> np.ndarray:

@@ -24,13 +24,14 @@ from typing import Any, Iterator, Mapping
 
 import numpy as np
 
-from ..errors import SceneError
+from ..errors import SceneError, SintesisError
 from ..geometry.mesh import Mesh, as_mesh
 from ..transforms import transform_points
 from .camera import Camera
 from .light import Light
 from .material import Material
 from .node import Node
+from .arguments import checked_init
 from .revision import Tracked, current as revision
 from .sections import OBJECT_SECTIONS, SCENE_SECTIONS
 
@@ -101,6 +102,7 @@ class DrawItem:
     id: int  # 1-based, stable within a scene: the picking ID
 
 
+@checked_init
 @dataclass(eq=False)
 class Scene(Tracked):
     """A scene: objects (a tree of :class:`~sintesis.scene.node.Node`), camera, lights, parameters, options.
@@ -160,6 +162,14 @@ class Scene(Tracked):
             self.nodes = list(self.nodes)
         if isinstance(self.lights, Light):
             self.lights = [self.lights]
+        bad = [l for l in self.lights if not isinstance(l, Light)]
+        if bad:
+            raise SceneError(f"Scene lights: expected Light objects, got a {type(bad[0]).__name__}")
+        from .material import _rgb
+        try:
+            self.background = _rgb(self.background, "Scene background")
+        except SintesisError as exc:
+            raise SceneError(str(exc)) from None
         try:
             w, h = self.size
             ok = all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= 1 for v in (w, h))
