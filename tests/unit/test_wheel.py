@@ -63,6 +63,7 @@ def test_wheel_carries_shaders_data_and_examples(dist):
     assert shaders and shaders <= names, f"shaders missing from the wheel: {sorted(shaders - names)[:5]}"
     data = {f"sintesis/{p.relative_to(SRC).as_posix()}" for p in (SRC / "data").iterdir() if p.is_file()}
     assert data and data <= names
+    assert {"sintesis/py.typed", "sintesis/__main__.py"} <= names  # typed (PEP 561), and python -m sintesis
     scenes = {f"sintesis/examples/scenes/{p.relative_to(ROOT / 'examples' / 'scenes').as_posix()}"
               for p in (ROOT / "examples" / "scenes").rglob("*") if p.is_file()}
     assert scenes <= names, f"example scenes missing: {sorted(scenes - names)[:5]}"
