@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 from typing import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import ParameterError
 
@@ -119,7 +120,7 @@ class Track:
         x = np.mod(x, 2 * d)
         return t0 + np.where(x > d, 2 * d - x, x)
 
-    def __call__(self, t):
+    def __call__(self, t: ArrayLike) -> "np.ndarray | float":
         """The value at time(s) ``t``: scalar t gives a float (or (D,)); an array gives (N,) or (N, D)."""
         ts = np.asarray(t, dtype=np.float64)
         scalar = ts.ndim == 0
@@ -169,7 +170,8 @@ def _catmull_rom_slopes(t: np.ndarray, v: np.ndarray) -> np.ndarray:
     return m
 
 
-def interpolate(keys: Sequence[Sequence], t, interpolation: str = "linear", extrapolate: str = "hold"):
+def interpolate(keys: Sequence[Sequence], t: ArrayLike, interpolation: str = "linear",
+                extrapolate: str = "hold") -> "np.ndarray | float":
     """One-shot: the value of ``keys`` (``[[t, v], …]``) at ``t``."""
     return Track.from_keys(keys, interpolation, extrapolate)(t)
 

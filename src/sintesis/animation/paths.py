@@ -34,6 +34,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import ParameterError, SintesisError
 
@@ -90,7 +91,7 @@ class MotionPath:
         """The path's arc length."""
         return self._table.length
 
-    def fraction(self, t) -> np.ndarray | float:
+    def fraction(self, t: ArrayLike) -> np.ndarray | float:
         """Arc-length fraction travelled at time ``t`` (after extrapolation), in [0, 1]."""
         x = (np.asarray(t, dtype=np.float64) - self.start) / self.duration
         if self.extrapolate == "hold":
@@ -102,11 +103,11 @@ class MotionPath:
             f = np.where(y > 1.0, 2.0 - y, y)
         return float(f) if np.ndim(f) == 0 else f
 
-    def position(self, t) -> np.ndarray:
+    def position(self, t: ArrayLike) -> np.ndarray:
         """The point on the path at time ``t`` (constant speed along the curve)."""
         return self._table.point_at(self.fraction(t))
 
-    def tangent(self, t) -> np.ndarray:
+    def tangent(self, t: ArrayLike) -> np.ndarray:
         """Unit direction of travel along the curve (pingpong's way back is not reversed)."""
         return self._table.tangent_at(self.fraction(t))
 

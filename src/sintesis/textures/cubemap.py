@@ -46,8 +46,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
+from numpy.typing import ArrayLike, DTypeLike
 
 from ..errors import ImageError, ParameterError
 from ..images import read_image
@@ -178,7 +180,7 @@ def _directions(direction) -> np.ndarray:
     return d
 
 
-def cubemap_lookup(direction) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def cubemap_lookup(direction: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """GL face selection and face coordinates for directions (..., 3): ``(face, s, t)``.
 
     ``face`` is 0…5 (+X, −X, +Y, −Y, +Z, −Z); ties between equal magnitudes go
@@ -202,7 +204,7 @@ def cubemap_lookup(direction) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return face.astype(np.int64), s, t
 
 
-def cubemap_direction(face, s, t) -> np.ndarray:
+def cubemap_direction(face: ArrayLike, s: ArrayLike, t: ArrayLike) -> np.ndarray:
     """The inverse of :func:`cubemap_lookup`: unit directions (..., 3) for face coordinates."""
     face, s, t = np.broadcast_arrays(np.asarray(face), np.asarray(s, np.float64), np.asarray(t, np.float64))
     d = np.zeros(face.shape + (3,))
@@ -214,7 +216,7 @@ def cubemap_direction(face, s, t) -> np.ndarray:
     return d / np.linalg.norm(d, axis=-1, keepdims=True)
 
 
-def sample_cubemap(cube: CubeMap, directions) -> np.ndarray:
+def sample_cubemap(cube: CubeMap, directions: ArrayLike) -> np.ndarray:
     """Nearest-texel lookup ``texture(samplerCube, r)`` in numpy: (..., C) as stored (uint8 or float)."""
     face, s, t = cubemap_lookup(directions)
     n = cube.size
@@ -227,7 +229,7 @@ def sample_cubemap(cube: CubeMap, directions) -> np.ndarray:
 CROSS = {"+y": (0, 1), "-x": (1, 0), "+z": (1, 1), "+x": (1, 2), "-z": (1, 3), "-y": (2, 1)}
 
 
-def unfold_cubemap(cube: CubeMap, background=0) -> np.ndarray:
+def unfold_cubemap(cube: CubeMap, background: float | ArrayLike = 0) -> np.ndarray:
     """The six faces in a horizontal cross (3N × 4N), as Figure 8.1 shows the map.
 
     ::
@@ -247,7 +249,7 @@ def unfold_cubemap(cube: CubeMap, background=0) -> np.ndarray:
     return out
 
 
-def cubemap_from_function(size: int, func, dtype=np.float32) -> CubeMap:
+def cubemap_from_function(size: int, func: Callable[[np.ndarray], np.ndarray], dtype: DTypeLike = np.float32) -> CubeMap:
     """Fill each face by calling ``func(directions (N, N, 3)) -> (N, N, C)`` at the texel centres."""
     if isinstance(size, bool) or not isinstance(size, (int, np.integer)) or not 1 <= size <= 4096:
         raise ParameterError(f"cube-map size {size!r}: expected an integer 1…4096")

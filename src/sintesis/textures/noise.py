@@ -37,6 +37,7 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .._atomic import atomic_path
 from ..errors import ParameterError
@@ -156,7 +157,7 @@ def _perlin_points(p: np.ndarray, perm: np.ndarray, periods) -> np.ndarray:
     return out * SCALE2 if dim == 2 else out
 
 
-def perlin(points, seed: int = 0, period: int | Sequence[int] | None = None) -> np.ndarray:
+def perlin(points: ArrayLike, seed: int = 0, period: int | Sequence[int] | None = None) -> np.ndarray:
     """Improved Perlin gradient noise at ``points`` (..., 2) or (..., 3); values within about ±1.
 
     ``period`` (lattice cells, one or per axis) makes the noise repeat:
@@ -182,7 +183,7 @@ def _octave_period(periods, lacunarity, o):
     return tuple(None if q is None else int(q * int(lacunarity) ** o) for q in periods)
 
 
-def fbm(points, seed: int = 0, octaves: int = 4, lacunarity: float = 2.0, gain: float = 0.5,
+def fbm(points: ArrayLike, seed: int = 0, octaves: int = 4, lacunarity: float = 2.0, gain: float = 0.5,
         period: int | Sequence[int] | None = None) -> np.ndarray:
     """Fractal sum ``Σ gainᵒ · noise(lacunarityᵒ · p) / Σ gainᵒ``, within about ±1.
 
@@ -200,7 +201,7 @@ def fbm(points, seed: int = 0, octaves: int = 4, lacunarity: float = 2.0, gain: 
     return out / total
 
 
-def turbulence(points, seed: int = 0, octaves: int = 4, lacunarity: float = 2.0, gain: float = 0.5,
+def turbulence(points: ArrayLike, seed: int = 0, octaves: int = 4, lacunarity: float = 2.0, gain: float = 0.5,
                period: int | Sequence[int] | None = None) -> np.ndarray:
     """Perlin's turbulence ``Σ gainᵒ · |noise(lacunarityᵒ · p)| / Σ gainᵒ``, in [0, about 1]."""
     p = _points(points, "turbulence")

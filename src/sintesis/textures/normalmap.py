@@ -16,6 +16,7 @@ with the derivatives taken by central differences. Encoded normals are
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import ImageError, ParameterError
 from .noise import noise_texture2d
@@ -38,7 +39,7 @@ def _height(height) -> np.ndarray:
     return h
 
 
-def height_gradient(height, wrap: str = "repeat") -> tuple[np.ndarray, np.ndarray]:
+def height_gradient(height: ArrayLike, wrap: str = "repeat") -> tuple[np.ndarray, np.ndarray]:
     """Central-difference ∂h/∂x (to the right) and ∂h/∂y (up, towards row 0), per texel.
 
     ``"repeat"`` wraps around the borders (tiling maps); ``"clamp"`` uses
@@ -56,7 +57,7 @@ def height_gradient(height, wrap: str = "repeat") -> tuple[np.ndarray, np.ndarra
     return dx, -d_row   # rows go down the image, y goes up
 
 
-def normal_map_from_height(height, strength: float = 1.0, wrap: str = "repeat",
+def normal_map_from_height(height: ArrayLike, strength: float = 1.0, wrap: str = "repeat",
                            encode: bool = True) -> np.ndarray:
     """Tangent-space normal map (H, W, 3) from a height field (H, W), first row = top.
 
@@ -82,7 +83,7 @@ def encode_normals(normals: np.ndarray) -> np.ndarray:
     return np.round(np.clip((n + 1.0) * 0.5, 0.0, 1.0) * 255.0).astype(np.uint8)
 
 
-def decode_normal_map(rgb) -> np.ndarray:
+def decode_normal_map(rgb: ArrayLike) -> np.ndarray:
     """uint8 (or [0, 1] float) RGB normal map to float32 unit normals (..., 3)."""
     a = np.asarray(rgb)
     if a.ndim < 1 or a.shape[-1] < 3:

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from typing import Sequence
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import ParameterError
 
@@ -22,7 +25,7 @@ def _size(size) -> tuple[int, int]:
 
 
 def checkerboard(size: int | tuple[int, int], squares: int | tuple[int, int] = 8,
-                 colors=(WHITE, BLACK)) -> np.ndarray:
+                 colors: Sequence[ArrayLike] = (WHITE, BLACK)) -> np.ndarray:
     """A (H, W, C) uint8 checkerboard, first row = top, the top-left square in ``colors[0]``.
 
     ``size`` is the side in pixels (or (width, height)); ``squares`` how many

@@ -26,6 +26,7 @@ from __future__ import annotations
 from typing import Callable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import ParameterError
 from .noise import fbm
@@ -69,8 +70,8 @@ def _mix(a, b, t) -> np.ndarray:
     return a + (b - a) * np.asarray(t)[..., None]
 
 
-def wood(p, s1: float = 1.0, s2: float = 1.0, noise: NoiseSource = None, rings: float = 6.0,
-         light=LIGHT_WOOD, dark=DARK_WOOD) -> np.ndarray:
+def wood(p: ArrayLike, s1: float = 1.0, s2: float = 1.0, noise: NoiseSource = None, rings: float = 6.0,
+         light: ArrayLike = LIGHT_WOOD, dark: ArrayLike = DARK_WOOD) -> np.ndarray:
     """Wood colour (..., 3) in [0, 1] at object-space points ``p`` (..., 3).
 
     ``rings`` rings per unit of distance from the y axis, displaced by
@@ -101,8 +102,8 @@ def turbulence_from(n: Callable[[np.ndarray], np.ndarray], q: np.ndarray,
     return total / norm
 
 
-def marble(p, s1: float = 0.35, s2: float = 2.5, noise: NoiseSource = None, veins: float = 1.5,
-           base=MARBLE_BASE, vein=MARBLE_VEIN) -> np.ndarray:
+def marble(p: ArrayLike, s1: float = 0.35, s2: float = 2.5, noise: NoiseSource = None, veins: float = 1.5,
+           base: ArrayLike = MARBLE_BASE, vein: ArrayLike = MARBLE_VEIN) -> np.ndarray:
     """Marble colour (..., 3) in [0, 1] at object-space points ``p`` (..., 3).
 
     ``veins`` veins per unit along x, bent by ``s2 ·`` turbulence of
