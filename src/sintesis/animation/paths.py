@@ -34,6 +34,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import ParameterError, SintesisError
 
@@ -43,6 +44,13 @@ EXTRAPOLATIONS = ("hold", "loop", "pingpong")
 
 @dataclass
 class MotionPath:
+    """Motion along a curve through ``points`` at constant speed (section 12.2): ``[[animation.paths]]``.
+
+    ``curve`` is ``"catmull-rom"`` (through the points) or ``"bspline"``; one pass takes ``duration``
+    seconds from ``start``; outside it the motion holds, loops or ping-pongs (``extrapolate``).
+    Expressions see ``NAME.x``, ``NAME.y``, ``NAME.z`` and ``NAME.s`` (:meth:`env_values`).
+    """
+
     points: np.ndarray
     curve: str = "catmull-rom"
     closed: bool = False
@@ -80,9 +88,10 @@ class MotionPath:
 
     @property
     def length(self) -> float:
+        """The path's arc length."""
         return self._table.length
 
-    def fraction(self, t) -> np.ndarray | float:
+    def fraction(self, t: ArrayLike) -> np.ndarray | float:
         """Arc-length fraction travelled at time ``t`` (after extrapolation), in [0, 1]."""
         x = (np.asarray(t, dtype=np.float64) - self.start) / self.duration
         if self.extrapolate == "hold":
@@ -94,14 +103,16 @@ class MotionPath:
             f = np.where(y > 1.0, 2.0 - y, y)
         return float(f) if np.ndim(f) == 0 else f
 
-    def position(self, t) -> np.ndarray:
+    def position(self, t: ArrayLike) -> np.ndarray:
+        """The point on the path at time ``t`` (constant speed along the curve)."""
         return self._table.point_at(self.fraction(t))
 
-    def tangent(self, t) -> np.ndarray:
+    def tangent(self, t: ArrayLike) -> np.ndarray:
         """Unit direction of travel along the curve (pingpong's way back is not reversed)."""
         return self._table.tangent_at(self.fraction(t))
 
     def env_values(self, t: float) -> dict[str, float]:
+        """The names a path gives expressions at time ``t``: ``NAME.x``, ``.y``, ``.z``, ``.s`` (fraction travelled), …"""
         f = self.fraction(t)
         p = self._table.point_at(f)
         d = self._table.tangent_at(f)

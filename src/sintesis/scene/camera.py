@@ -5,13 +5,16 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import transforms as T
 from ..errors import ParameterError
+from .arguments import checked_init
 
 PROJECTIONS = ("perspective", "ortho")
 
 
+@checked_init
 @dataclass
 class Camera:
     """A camera in the book's terms: eye, target (the point looked at), up.
@@ -39,13 +42,25 @@ class Camera:
         if self.projection not in PROJECTIONS:
             raise ParameterError(f"camera projection {self.projection!r}: expected 'perspective' or 'ortho'")
         for k in ("eye", "target", "up"):
-            a = np.asarray(getattr(self, k), dtype=np.float64).reshape(-1)
+            try:
+                a = np.asarray(getattr(self, k), dtype=np.float64).reshape(-1)
+            except (TypeError, ValueError):
+                a = np.empty(0)
             if a.shape != (3,) or not np.all(np.isfinite(a)):
                 raise ParameterError(f"camera {k}: expected 3 finite numbers, got {getattr(self, k)!r}")
             setattr(self, k, tuple(float(x) for x in a))
+        for k in ("fovy", "near", "far", "ortho_height", "left", "right", "bottom", "top"):
+            v = getattr(self, k)
+            if v is None and k in ("left", "right", "bottom", "top"):
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)) or np.isnan(v) or \
+                    (k != "far" and not np.isfinite(v)):
+                raise ParameterError(f"camera {k}: expected a finite number, got {v!r}")
+            setattr(self, k, float(v))
         self.validate()
 
     def validate(self) -> None:
+        """Raise a ParameterError if the camera cannot make a view (eye on target, near ≥ far …)."""
         d = np.subtract(self.target, self.eye)
         if np.linalg.norm(d) == 0:
             raise ParameterError("camera: eye and target are the same point")
@@ -76,6 +91,7 @@ class Camera:
         return cached[1].copy()
 
     def projection_matrix(self, aspect: float) -> np.ndarray:
+        """The projection matrix (eq 4.2 or 4.3) at this width / height ``aspect``."""
         if self.projection == "perspective":
             return T.perspective(np.radians(self.fovy), aspect, self.near, self.far)
         if self.left is not None:
@@ -85,12 +101,14 @@ class Camera:
 
     @property
     def distance(self) -> float:
+        """Distance from the eye to the target."""
         return float(np.linalg.norm(np.subtract(self.eye, self.target)))
 
     def with_(self, **changes) -> "Camera":
+        """A copy with some fields changed, checked as a new camera: ``cam.with_(fovy=30)``."""
         return replace(self, **changes)
 
-    def fit(self, lo, hi, aspect: float = 1.0, margin: float = 1.05) -> "Camera":
+    def fit(self, lo: "ArrayLike", hi: "ArrayLike", aspect: float = 1.0, margin: float = 1.05) -> "Camera":
         """The same view direction, moved and sized so the box [lo, hi] is whole in view.
 
         The target moves to the box's centre. A perspective camera's eye moves
