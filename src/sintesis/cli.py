@@ -2,16 +2,18 @@
 
 Each subcommand lives in :mod:`sintesis.commands` as a module with
 ``add_parser(subparsers)`` and ``run(args) -> int``. Errors a user can cause
-print one line on stderr and exit with status 2; an interrupt exits 130.
+print one line on stderr and exit with status 2; Ctrl-C exits 130 and SIGTERM
+143, both after removing any half-written output and saying "interrupted".
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 
-from .errors import SintesisError
+from .errors import Interrupted, SintesisError
 
 # Subcommand name → module under sintesis.commands (imported only when used).
 COMMANDS = {
@@ -60,6 +62,7 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "command", None) or not hasattr(args, "func"):
         parser.print_help()
         return 2
+    previous = _catch_sigterm()
     try:
         return int(args.func(args) or 0)
     except SintesisError as exc:
@@ -67,11 +70,29 @@ def main(argv: list[str] | None = None) -> int:
         for line in str(exc).splitlines() or [type(exc).__name__]:
             print(f"sintesis {args.command}: error: {line}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM raised as Interrupted: temporaries are gone
         print(f"sintesis {args.command}: interrupted", file=sys.stderr)
-        return 130
+        return 128 + exc.signum if isinstance(exc, Interrupted) else 130
     except BrokenPipeError:
         return 1
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def _terminate(signum, frame):
+    # Raised where the program is, as Ctrl-C's KeyboardInterrupt is: every `with` and `finally` runs, so an
+    # atomic write deletes its temporary file and ffmpeg is stopped. A second SIGTERM ends at once.
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    raise Interrupted(signum)
+
+
+def _catch_sigterm():
+    """SIGTERM behaves as Ctrl-C (clean up, say "interrupted"; exit 143): the previous handler, or None."""
+    try:
+        return signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread (an embedding program): the signal stays theirs
+        return None
 
 
 if __name__ == "__main__":

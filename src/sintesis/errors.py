@@ -33,6 +33,18 @@ class ImageError(SintesisError):
     """An image file cannot be read or an image is not what was expected."""
 
 
+class OutputError(SintesisError):
+    """An output file cannot be written: a full disk, a read-only folder, a folder where a file should go."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """SIGTERM, raised as Ctrl-C's KeyboardInterrupt is, so that the same clean-up runs (the CLI exits 143)."""
+
+    def __init__(self, signum: int = 15):
+        super().__init__(signum)
+        self.signum = signum
+
+
 class ParameterError(SintesisError):
     """A value passed through the API or the command line is out of range."""
 

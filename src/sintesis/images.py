@@ -114,7 +114,11 @@ def write_image(path: str | Path, image: np.ndarray) -> Path:
                 if fmt is None:
                     raise ImageError(f"{p}: unknown image format {p.suffix!r} (use .png, .jpg, .bmp, .tif or .rgb)")
                 im.save(tmp, format=fmt)
-            except (OSError, ValueError, KeyError) as exc:
+            except OSError as exc:
+                if exc.errno is not None:
+                    raise  # the disk, not the image: atomic_path names the file and the cause
+                raise ImageError(f"{p}: cannot write image ({exc})") from None
+            except (ValueError, KeyError) as exc:
                 raise ImageError(f"{p}: cannot write image ({exc})") from None
     return p
 

@@ -32,12 +32,14 @@ Functions: :func:`brightness`, :func:`negative`, :func:`grayscale`,
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
-from typing import Iterator, Sequence
+from typing import Iterable, Iterator, Sequence
 
 import numpy as np
 
 from .errors import ImageError, ParameterError
+from .limits import limit as _limit
 from .gl.context import Framebuffer, Texture
 from .images import to_uint8
 from .passes.image import core
@@ -206,10 +208,15 @@ def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16),
         raise ParameterError(f"frames must be a whole number, got {frames!r}") from None
     if n < 2:
         raise ParameterError(f"a morph needs at least 2 frames, got {frames!r}")
+    if n > _limit("FRAMES"):
+        raise ParameterError(f"a morph of {n} frames is over the limit of {_limit('FRAMES')} frames "
+                             "(SINTESIS_MAX_FRAMES)")
     first = _Image(a, "first image")
     second = _Image(b, "second image")
     core.check_same_size(first.array, second.array)
-    passes = [Morph(k / (n - 1), grid, displacement, pairs) for k in range(n)]
+    start = Morph(0.0, grid, displacement, pairs)  # checks grid, displacement and pairs once, now
+    # Each frame's pass is made when that frame is drawn: nothing grows with the number of frames.
+    passes = (start if k == 0 else dataclasses.replace(start, t=k / (n - 1)) for k in range(n))
     h, w = first.array.shape[:2]
     gl = core.image_gl()
     limit = min(gl.limit, tile) if tile else gl.limit
@@ -219,7 +226,7 @@ def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16),
     return _morph_iter(gl, first, second, passes)
 
 
-def _morph_iter(gl: core.ImageGL, first: _Image, second: _Image, passes: list[Morph]) -> Iterator[np.ndarray]:
+def _morph_iter(gl: core.ImageGL, first: _Image, second: _Image, passes: Iterable[Morph]) -> Iterator[np.ndarray]:
     h, w = first.array.shape[:2]
     components = max(first.array.shape[2], second.array.shape[2])
     tex = [core.upload(gl.ctx, first.array), core.upload(gl.ctx, first.like(second))]

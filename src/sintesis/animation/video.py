@@ -4,12 +4,12 @@ An output name with a printf frame field (``frames/%04d.png``) is an image
 sequence: frame ``k`` goes to ``pattern % k``, each file written to a
 temporary name and renamed when complete, so an interrupted render never
 leaves a half-written frame and ``--resume`` can skip every file that exists.
-A video file is encoded through imageio + imageio-ffmpeg (imported only when
-needed) into a temporary file beside the target and renamed when the last
-frame is in; GIFs go through imageio's Pillow plugin (frames are kept in
-memory until the end, as Pillow writes a GIF in one go). H.264 and VP9 need
-even sides in yuv420p: an odd width or height is padded by one repeated
-row/column.
+A video file or a GIF is encoded by ffmpeg (imageio-ffmpeg's binary,
+looked for only when needed), fed one frame at a time on a pipe, into a
+temporary file beside the target that is renamed when the last frame is in
+and ffmpeg has exited cleanly; a GIF is streamed too (a palette per frame),
+so no output keeps its frames in memory. H.264 and VP9 need even sides in
+yuv420p: an odd width or height is padded by one repeated row/column.
 """
 
 from __future__ import annotations
@@ -19,12 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .._atomic import atomic_path
-from ..errors import ParameterError
+from .._atomic import atomic_path, temporary_prefix
+from ..errors import OutputError, ParameterError
 from ..images import write_image
 
-VIDEO_CODECS = {".mp4": "libx264", ".mkv": "libx264", ".mov": "libx264", ".webm": "libvpx-vp9",
-                ".avi": "mpeg4"}
+VIDEO_CODECS = {".mp4": "libx264", ".m4v": "libx264", ".mkv": "libx264", ".mov": "libx264",
+                ".webm": "libvpx-vp9", ".avi": "mpeg4"}
 VIDEO_SUFFIXES = (*VIDEO_CODECS, ".gif")
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".rgb")
 _FIELD = re.compile(r"%(0?\d*)d")
@@ -87,8 +87,9 @@ def is_complete(path: Path) -> bool:
 
 def remove_stale_temporaries(path: Path) -> int:
     """Delete temporary files an interrupted atomic write of ``path`` left behind; return how many."""
+    import glob
     n = 0
-    for tmp in path.parent.glob(f".{path.name}.*"):
+    for tmp in path.parent.glob(glob.escape(temporary_prefix(path)) + "*"):
         try:
             tmp.unlink()
             n += 1
@@ -126,10 +127,101 @@ def _even(image: np.ndarray) -> np.ndarray:
     return image
 
 
+# The encoder of each container (what the container can hold and the bundled ffmpeg has), and its settings.
+_H264 = ("-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "10", "-preset", "medium")
+ENCODER_ARGS: dict[str, tuple[str, ...]] = {
+    ".mp4": _H264, ".m4v": _H264, ".mkv": _H264, ".mov": _H264,
+    ".webm": ("-c:v", "libvpx-vp9", "-pix_fmt", "yuv420p", "-crf", "20", "-b:v", "0", "-deadline", "good",
+              "-cpu-used", "4", "-row-mt", "1"),
+    ".avi": ("-c:v", "mpeg4", "-pix_fmt", "yuv420p", "-q:v", "3"),
+    # A palette per frame (palettegen stats_mode=single, paletteuse new=1): one frame in memory at a time.
+    ".gif": ("-filter_complex", "split[a][b];[a]palettegen=stats_mode=single:reserve_transparent=0[p];"
+                                "[b][p]paletteuse=new=1:dither=sierra2_4a", "-c:v", "gif", "-loop", "0"),
+}
+
+
+def _ffmpeg() -> str:
+    try:
+        import imageio_ffmpeg
+    except ImportError:  # pragma: no cover - depends on the installation
+        raise ParameterError("video and GIF output need imageio-ffmpeg (pip install 'sintesis[video]'); "
+                             "or write an image sequence such as frames/%04d.png") from None
+    return imageio_ffmpeg.get_ffmpeg_exe()
+
+
+class _Encoder:
+    """One ffmpeg process fed raw RGB frames on its stdin, writing ``tmp``; its exit status is checked.
+
+    ffmpeg runs in its own session, so a Ctrl-C on the terminal reaches sintesis only, which stops it
+    (:meth:`kill`) and removes the temporary file. Its messages go to a temporary log, and the last
+    line is the cause in the one-line error when it fails.
+    """
+
+    def __init__(self, tmp: Path, target: Path, size: tuple[int, int], fps: float):
+        import subprocess
+        import tempfile
+        from fractions import Fraction
+        self.target = target
+        w, h = size
+        rate = Fraction(fps).limit_denominator(1001)
+        cmd = [_ffmpeg(), "-hide_banner", "-nostdin", "-loglevel", "error", "-y",
+               "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{w}x{h}", "-r", str(rate), "-i", "pipe:0",
+               *ENCODER_ARGS[target.suffix.lower()], "-r", str(rate), str(tmp)]
+        self.log = tempfile.TemporaryFile()
+        try:
+            self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=self.log,
+                                         start_new_session=True)
+        except OSError as exc:
+            self.log.close()
+            raise OutputError(f"{target}: cannot start the encoder ffmpeg ({exc})") from None
+
+    def write(self, frame: np.ndarray) -> None:
+        try:
+            self.proc.stdin.write(memoryview(np.ascontiguousarray(frame)).cast("B"))
+        except OSError:  # ffmpeg is gone (a full disk, a bad setting): its log says why
+            self.proc.wait()
+            raise OutputError(self._failure()) from None
+
+    def close(self) -> None:
+        """Finish the file; an OutputError if ffmpeg did not exit cleanly (a full disk at the trailer)."""
+        try:
+            self.proc.stdin.close()
+        except OSError:
+            pass
+        status = self.proc.wait()
+        if status != 0:
+            raise OutputError(self._failure())
+        self.log.close()
+
+    def kill(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+        try:
+            self.proc.stdin.close()
+        except OSError:
+            pass
+        self.proc.wait()
+        self.log.close()
+
+    def _failure(self) -> str:
+        self.log.seek(0)
+        lines = [ln.strip() for ln in self.log.read().decode("utf-8", "replace").splitlines() if ln.strip()]
+        self.log.close()
+        # "[out#0/mp4 @ 0x…] Error writing trailer: No space left on device" → the part after the tag.
+        if not lines:
+            return f"{self.target}: cannot write: ffmpeg exited with status {self.proc.returncode}"
+        last = re.sub(r"^(\[[^\]]*\]\s*)+", "", lines[-1])
+        return f"{self.target}: cannot write: {last}"
+
+
 class VideoWriter:
     """Frames appended in order to a video or GIF file, which appears (renamed) only when complete.
 
-    Use as a context manager: leaving the block by an exception deletes the temporary file.
+    Every container is encoded by ffmpeg (imageio-ffmpeg's binary) from raw frames on a pipe, one
+    frame at a time: H.264 in MP4/MKV/MOV/M4V, VP9 in WebM, MPEG-4 in AVI, and a GIF with a palette
+    per frame. Use as a context manager: leaving the block by an exception (or Ctrl-C, or SIGTERM)
+    stops ffmpeg and deletes the temporary file; ffmpeg failing (a full disk) is an
+    :class:`~sintesis.errors.OutputError` naming the file, and no file is left.
     """
 
     def __init__(self, path: str | Path, fps: float):
@@ -138,46 +230,51 @@ class VideoWriter:
         if self.kind == "sequence":
             raise ParameterError(f"{self.path}: an image name; VideoWriter writes video files")
         self.fps = float(fps)
+        if not (self.fps > 0) or self.fps == float("inf"):
+            raise ParameterError(f"{self.path}: fps must be a positive number, got {fps!r}")
         self.count = 0
         self._atomic = None
         self._tmp: Path | None = None
-        self._writer = None
-        self._frames: list[np.ndarray] = []
+        self._encoder: _Encoder | None = None
+        self._shape: tuple[int, ...] | None = None
 
     def __enter__(self) -> "VideoWriter":
+        _ffmpeg()  # missing: said before any frame is drawn
         self._atomic = atomic_path(self.path)
         self._tmp = self._atomic.__enter__()
-        if self.kind == "video":
-            try:
-                import imageio.v2 as iio
-            except ImportError:  # pragma: no cover - depends on the installation
-                raise ParameterError("video output needs imageio and imageio-ffmpeg "
-                                     "(pip install 'sintesis[video]')") from None
-            codec = VIDEO_CODECS[self.path.suffix.lower()]
-            self._writer = iio.get_writer(str(self._tmp), format="FFMPEG", mode="I", fps=self.fps, codec=codec,
-                                          macro_block_size=1, pixelformat="yuv420p", quality=8,
-                                          ffmpeg_log_level="error")
         return self
 
     def append(self, image: np.ndarray) -> None:
-        rgb = np.ascontiguousarray(np.asarray(image)[..., :3])
-        if self.kind == "gif":
-            self._frames.append(rgb)
-        else:
-            self._writer.append_data(_even(rgb))
+        a = np.asarray(image)
+        if a.dtype != np.uint8:
+            from ..images import to_uint8
+            a = to_uint8(a)
+        if a.ndim == 2:
+            a = a[:, :, None]
+        rgb = np.repeat(a[..., :1], 3, axis=2) if a.shape[2] in (1, 2) else a[..., :3]
+        if self.kind != "gif":
+            rgb = _even(rgb)  # yuv420p: even sides
+        if self._encoder is None:
+            self._shape = rgb.shape
+            self._encoder = _Encoder(self._tmp, self.path, (rgb.shape[1], rgb.shape[0]), self.fps)
+        elif rgb.shape != self._shape:
+            raise ParameterError(f"{self.path}: frame {self.count} is {rgb.shape[1]}x{rgb.shape[0]}, the first "
+                                 f"was {self._shape[1]}x{self._shape[0]}; a video's frames have one size")
+        self._encoder.write(rgb)
         self.count += 1
 
     def __exit__(self, exc_type, exc, tb) -> None:
         try:
-            if self._writer is not None:
-                self._writer.close()
-            if exc_type is None and self.kind == "gif":
-                if not self._frames:
-                    raise ParameterError(f"{self.path}: no frames to write")
-                import imageio.v3 as iio3
-                iio3.imwrite(self._tmp, np.stack(self._frames), plugin="pillow", extension=".gif",
-                             duration=1000.0 / self.fps, loop=0)
+            if exc_type is not None:
+                if self._encoder is not None:
+                    self._encoder.kill()
+            elif self._encoder is None:
+                raise ParameterError(f"{self.path}: no frames to write")
+            else:
+                self._encoder.close()
         except BaseException as e:
+            if self._encoder is not None:
+                self._encoder.kill()
             self._atomic.__exit__(type(e), e, e.__traceback__)
             raise
         self._atomic.__exit__(exc_type, exc, tb)

@@ -18,7 +18,7 @@ import argparse
 import sys
 from pathlib import Path
 
-VIDEO_SUFFIXES = (".mp4", ".mov", ".mkv", ".avi", ".webm", ".m4v")
+VIDEO_SUFFIXES = (".mp4", ".m4v", ".mov", ".mkv", ".avi", ".webm")  # animation.video.VIDEO_CODECS
 
 
 def _io(p, inputs: int = 1) -> None:
@@ -158,7 +158,12 @@ def run(args) -> int:
     if tile is not None and tile < 1:
         raise ParameterError(f"--tile must be ≥ 1, got {tile}")
 
+    _check_output(args.output)  # a bad -o fails before any image is read
     if effect == "morph":
+        from ..limits import limit
+        if args.frames > limit("FRAMES"):
+            raise ParameterError(f"--frames {args.frames}: over the limit of {limit('FRAMES')} frames "
+                                 "(SINTESIS_MAX_FRAMES)")
         a, b = read_image(args.input_a), read_image(args.input_b)
         displacement = imaging.load_displacement(args.displace, imaging.parse_grid(args.grid))[0] \
             if args.displace else None
@@ -213,6 +218,20 @@ def run(args) -> int:
     return 0
 
 
+def _check_output(output: str) -> None:
+    """Refuse an output path no file can be written to (a folder, a read-only place, …), before any work."""
+    from .._atomic import check_output
+    check_output(output % 0 if "%" in output and _is_pattern(output) else output)
+
+
+def _is_pattern(output: str) -> bool:
+    try:
+        output % 0
+    except (TypeError, ValueError):
+        return False
+    return True
+
+
 def run_shader(args, tile: int | None) -> None:
     """``sintesis image shader``: the shader is checked (file, includes, --set values) before any image is read."""
     from .. import imaging
@@ -235,11 +254,9 @@ def run_shader(args, tile: int | None) -> None:
 def write_frames(output: str | Path, frames, fps: float = 15.0) -> None:
     """Frames to a video (through imageio-ffmpeg), a GIF, or numbered image files (``frames/%04d.png``).
 
-    Videos and GIFs appear only when complete; each numbered file is written atomically.
+    Videos and GIFs appear only when complete; each numbered file is written atomically. Frames are
+    taken from ``frames`` one at a time, so an iterator is never held whole in memory.
     """
-    import numpy as np
-
-    from .._atomic import atomic_path
     from ..errors import ParameterError
     from ..images import write_image
 
@@ -255,31 +272,11 @@ def write_frames(output: str | Path, frames, fps: float = 15.0) -> None:
             write_image(out % i, f)
         return
     suffix = Path(out).suffix.lower()
-    if suffix == ".gif":
-        import imageio.v3 as iio
-        stack = [np.asarray(f)[..., :3] if np.asarray(f).ndim == 3 else f for f in frames]
-        with atomic_path(out) as tmp:
-            iio.imwrite(tmp, np.stack(stack), extension=".gif", duration=1000.0 / fps, loop=0)
-        return
-    if suffix in VIDEO_SUFFIXES:
-        try:
-            import imageio.v2 as iio2
-            import imageio_ffmpeg  # noqa: F401  (the writer's backend; say so if it is missing)
-        except ImportError:
-            raise ParameterError("video output needs imageio and imageio-ffmpeg (pip install 'sintesis[video]'); "
-                                 "or write frames/%04d.png") from None
-        with atomic_path(out) as tmp:
-            writer = iio2.get_writer(tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264",
-                                     macro_block_size=1, ffmpeg_log_level="error")
-            try:
-                for f in frames:
-                    f = np.asarray(f)
-                    f = np.repeat(f, 3, axis=2) if f.ndim == 3 and f.shape[2] == 1 else f[..., :3]
-                    # yuv420p needs even sides: repeat the last row / column.
-                    f = np.pad(f, ((0, f.shape[0] % 2), (0, f.shape[1] % 2), (0, 0)), mode="edge")
-                    writer.append_data(f)
-            finally:
-                writer.close()
+    if suffix == ".gif" or suffix in VIDEO_SUFFIXES:
+        from ..animation.video import VideoWriter
+        with VideoWriter(out, fps) as video:  # one frame at a time to ffmpeg; no file unless complete
+            for f in frames:
+                video.append(f)
         return
     raise ParameterError(f"{out}: a morph is written as a video ({', '.join(VIDEO_SUFFIXES)}), a .gif, "
                          "or numbered images such as frames/%04d.png")

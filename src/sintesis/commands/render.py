@@ -173,8 +173,11 @@ def _watch(args) -> int:
             if state["stop"] or (limit is not None and renders >= limit):
                 break
             wait_for_change(watcher)
-    except KeyboardInterrupt:
-        pass
+    except KeyboardInterrupt as exc:
+        from ..errors import Interrupted
+        if isinstance(exc, Interrupted):
+            raise  # SIGTERM ends the watch as it ends any command: "interrupted", status 143
+
     finally:
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
@@ -194,8 +197,19 @@ def _check_image_suffix(path: Path) -> None:
                              "(use .png, .jpg, .bmp, .tif or .rgb)")
 
 
+def _check_output(args) -> None:
+    """Refuse, before the scene is read, an -o no file can be written to (a folder, /proc, read-only…)."""
+    from .._atomic import check_output
+    out = args.output
+    if args.frames is not None and "%" in str(out):
+        from ..animation.video import check_pattern, frame_path
+        out = frame_path(check_pattern(out), 0)
+    check_output(out)
+
+
 def run(args) -> int:
     from ..errors import ParameterError
+    _check_output(args)
     if args.watch:
         if args.frames is not None:
             raise ParameterError("--watch renders one still image; it cannot be used with --frames")
