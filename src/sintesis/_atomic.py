@@ -12,6 +12,8 @@ the gallery's pages) goes through :func:`atomic_path`:
 2. The block writes a temporary file beside the target (``.NAME.XXXXXXXX.SUFFIX``);
    when it ends the file is flushed to disk (``fsync``) and renamed onto the
    target, so a reader sees the old file or the whole new one, never a part.
+   :func:`write_bytes` is the path for anything encoded in memory (images):
+   it writes the bytes itself and checks that all of them reached the file.
 3. Any ``OSError`` on the way (a full disk, a quota, a folder removed
    meanwhile) becomes one :class:`~sintesis.errors.OutputError` line naming
    the file and the cause; on that, on any other exception, on Ctrl-C and on
@@ -185,11 +187,20 @@ def _discard(tmp: Path) -> None:
         pass
 
 
-def write_bytes(path: str | Path, data: bytes) -> Path:
-    """``data`` as the whole content of ``path``, atomically (see :func:`atomic_path`)."""
+def write_bytes(path: str | Path, data: bytes | bytearray | memoryview) -> Path:
+    """``data`` as the whole content of ``path``, atomically (see :func:`atomic_path`).
+
+    Encoders are given memory, not the file, and the bytes are written here and counted: a C encoder
+    writing to a file descriptor itself can miss a short write on a full disk (Pillow's JPEG writer
+    reports success with the file cut at the last free block), which this cannot.
+    """
+    view = memoryview(data).cast("B")
     with atomic_path(path) as tmp:
         with open(tmp, "wb") as fh:
-            fh.write(data)
+            fh.write(view)
+        size = os.stat(tmp).st_size
+        if size != view.nbytes:
+            raise OSError(errno.EIO, f"{size} of {view.nbytes} bytes written")
     return Path(path)
 
 

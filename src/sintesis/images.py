@@ -12,7 +12,7 @@ from struct import error as struct_error
 
 import numpy as np
 
-from ._atomic import atomic_path
+from ._atomic import write_bytes
 from .errors import ImageError
 from .limits import limit
 
@@ -100,26 +100,25 @@ def write_image(path: str | Path, image: np.ndarray) -> Path:
         a = a[:, :, None]
     if a.ndim != 3 or a.shape[2] not in (1, 3, 4):
         raise ImageError(f"{p}: expected an (H, W, 1|3|4) image, got shape {a.shape}")
-    with atomic_path(p) as tmp:
-        if p.suffix.lower() == ".rgb":
-            tmp.write_bytes(np.ascontiguousarray(convert_channels(a, 3)).tobytes())
-        else:
-            from PIL import Image
-            if p.suffix.lower() in (".jpg", ".jpeg") and a.shape[2] == 4:
-                a = a[..., :3]
-            im = Image.fromarray(a[..., 0] if a.shape[2] == 1 else a)
-            try:
-                # The common formats without Image.init(), which loads every Pillow plugin.
-                fmt = _FORMATS.get(p.suffix.lower()) or Image.registered_extensions().get(p.suffix.lower())
-                if fmt is None:
-                    raise ImageError(f"{p}: unknown image format {p.suffix!r} (use .png, .jpg, .bmp, .tif or .rgb)")
-                im.save(tmp, format=fmt)
-            except OSError as exc:
-                if exc.errno is not None:
-                    raise  # the disk, not the image: atomic_path names the file and the cause
-                raise ImageError(f"{p}: cannot write image ({exc})") from None
-            except (ValueError, KeyError) as exc:
-                raise ImageError(f"{p}: cannot write image ({exc})") from None
+    if p.suffix.lower() == ".rgb":
+        data = np.ascontiguousarray(convert_channels(a, 3)).tobytes()
+    else:
+        import io
+        from PIL import Image
+        # The common formats without Image.init(), which loads every Pillow plugin.
+        fmt = _FORMATS.get(p.suffix.lower()) or Image.registered_extensions().get(p.suffix.lower())
+        if fmt is None:
+            raise ImageError(f"{p}: unknown image format {p.suffix!r} (use .png, .jpg, .bmp, .tif or .rgb)")
+        if fmt == "JPEG" and a.shape[2] == 4:
+            a = a[..., :3]
+        im = Image.fromarray(a[..., 0] if a.shape[2] == 1 else a)
+        buf = io.BytesIO()  # encoded in memory; the bytes reach the disk through one checked path
+        try:
+            im.save(buf, format=fmt)
+        except (OSError, ValueError, KeyError) as exc:
+            raise ImageError(f"{p}: cannot write image ({exc})") from None
+        data = buf.getbuffer()
+    write_bytes(p, data)
     return p
 
 

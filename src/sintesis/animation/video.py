@@ -272,6 +272,8 @@ class VideoWriter:
                 raise ParameterError(f"{self.path}: no frames to write")
             else:
                 self._encoder.close()
+                if self._tmp.stat().st_size == 0:
+                    raise OutputError(f"{self.path}: cannot write: the encoder exited cleanly but wrote nothing")
         except BaseException as e:
             if self._encoder is not None:
                 self._encoder.kill()
@@ -286,10 +288,14 @@ def read_video(path: str | Path) -> np.ndarray:
     p = Path(path)
     if p.suffix.lower() == ".gif":
         a = iio3.imread(p, plugin="pillow", index=None, mode="RGB")
-    else:
-        import imageio.v2 as iio
-        with iio.get_reader(str(p), format="FFMPEG") as r:
-            a = np.stack([np.asarray(f)[..., :3] for f in r])
+    else:  # imageio-ffmpeg's reader takes any container ffmpeg reads (.m4v too), whatever the suffix
+        import imageio_ffmpeg
+        gen = imageio_ffmpeg.read_frames(str(p), pix_fmt="rgb24")
+        try:
+            w, h = next(gen)["size"]
+            a = np.stack([np.frombuffer(f, np.uint8).reshape(h, w, 3) for f in gen])
+        finally:
+            gen.close()
     return np.asarray(a)
 
 
