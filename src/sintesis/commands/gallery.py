@@ -42,7 +42,12 @@ def run(args) -> int:
     if args.samples < 0:
         raise ParameterError(f"--samples must be ≥ 0, got {args.samples}")
     out = args.output
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:  # a file there, /proc, a read-only place: one line
+        from .._atomic import cause
+        from ..errors import OutputError
+        raise OutputError(f"{out}: cannot make the gallery folder: {cause(exc)}") from None
     rows, failed = [], 0
     t0 = time.perf_counter()
     for e in chosen:

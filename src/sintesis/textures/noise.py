@@ -39,7 +39,7 @@ from typing import Sequence
 import numpy as np
 
 from .._atomic import atomic_path
-from ..errors import ParameterError
+from ..errors import OutputError, ParameterError
 
 #: Bump when the generated values change, so old cached volumes are not reused.
 NOISE_VERSION = 1
@@ -355,7 +355,7 @@ def _store_cached(path: Path, a: np.ndarray) -> None:
         with atomic_path(path) as tmp:
             with open(tmp, "wb") as fh:
                 np.save(fh, a, allow_pickle=False)
-    except OSError:
+    except (OSError, OutputError):
         pass  # a cache that cannot be written only costs time
 
 
