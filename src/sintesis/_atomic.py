@@ -10,8 +10,9 @@ the gallery's pages) goes through :func:`atomic_path`:
    read-only or unwritable folder. Commands call it first, so a bad ``-o`` costs
    nothing.
 2. The block writes a temporary file beside the target (``.NAME.XXXXXXXX.SUFFIX``);
-   when it ends the file is flushed to disk (``fsync``) and renamed onto the
-   target, so a reader sees the old file or the whole new one, never a part.
+   when it ends (the file written and closed, so a full disk has said so)
+   it is renamed onto the target: a reader sees the old file or the whole
+   new one, never a part.
    :func:`write_bytes` is the path for anything encoded in memory (images):
    it writes the bytes itself and checks that all of them reached the file.
 3. Any ``OSError`` on the way (a full disk, a quota, a folder removed
@@ -167,12 +168,10 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
 
 
 def _commit(tmp: Path, target: Path) -> None:
-    """The finished temporary file onto ``target``: on disk first (a full disk says so here), then renamed."""
-    fd = os.open(tmp, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
+    """The finished (closed) temporary file onto ``target``, with the mode an ordinary open() gives."""
+    # No fsync: it cost 5–8 ms a file here (a 2,400-frame sequence: 15 s), and errors a file system reports
+    # late (NFS write-back) arrive at close(), which the writers above check. A crash of the machine itself
+    # may lose the last files renamed, as with most renderers' outputs; never a half file under its name.
     # mkstemp makes the file private (0600); give it the mode an ordinary open() would.
     umask = os.umask(0)
     os.umask(umask)
