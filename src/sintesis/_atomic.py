@@ -148,15 +148,17 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
     :class:`OutputError` line, and nothing is left behind on failure.
     """
     target = check_output(path)
+    tmp_path: Path | None = None
     try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=temporary_prefix(target), suffix=suffix or target.suffix or ".tmp",
-                                   dir=target.parent)
-    except OSError as exc:
-        raise OutputError(f"{target}: cannot write: {cause(exc)}") from None
-    os.close(fd)
-    tmp_path = Path(tmp)
-    try:
+        try:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            with signals_held():  # a Ctrl-C or SIGTERM now waits until the name is known, to be removed
+                fd, tmp = tempfile.mkstemp(prefix=temporary_prefix(target),
+                                           suffix=suffix or target.suffix or ".tmp", dir=target.parent)
+                tmp_path = Path(tmp)
+                os.close(fd)
+        except OSError as exc:
+            raise OutputError(f"{target}: cannot write: {cause(exc)}") from None
         yield tmp_path
         _commit(tmp_path, target)
     except OSError as exc:
@@ -165,6 +167,21 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
     except BaseException:
         _discard(tmp_path)
         raise
+
+
+@contextmanager
+def signals_held() -> Iterator[None]:
+    """Hold SIGINT and SIGTERM for a few statements (a file or process made and its name kept), then let
+    them through: their handler then runs with the name known, so the clean-up can remove what was made."""
+    import signal
+    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - not POSIX
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def _commit(tmp: Path, target: Path) -> None:
@@ -179,7 +196,9 @@ def _commit(tmp: Path, target: Path) -> None:
     os.replace(tmp, target)
 
 
-def _discard(tmp: Path) -> None:
+def _discard(tmp: Path | None) -> None:
+    if tmp is None:
+        return
     try:
         tmp.unlink(missing_ok=True)
     except OSError:
@@ -203,4 +222,4 @@ def write_bytes(path: str | Path, data: bytes | bytearray | memoryview) -> Path:
     return Path(path)
 
 
-__all__ = ["atomic_path", "check_output", "cause", "temporary_prefix", "write_bytes"]
+__all__ = ["atomic_path", "check_output", "cause", "signals_held", "temporary_prefix", "write_bytes"]

@@ -259,3 +259,39 @@ def test_morph_to_every_container(images, suffix):
     # First frame A, last frame B (lossy codecs: close on average).
     assert np.abs(back[0].astype(int) - a).mean() < 6 and np.abs(back[-1].astype(int) - b).mean() < 6
     assert not [n for n in listing(tmp) if n.startswith(".")]
+
+
+# --- fuzz: output paths built from hostile pieces ------------------------------------------------------------
+
+def test_fuzz_output_paths(tmp_path):
+    """400 paths from hostile pieces: check_output returns a path or raises OutputError, nothing else; a
+    path it accepts inside the test folder is then written whole (or refused with OutputError), and no
+    temporary file is ever left."""
+    base = tmp_path / "f"
+    base.mkdir()
+    (base / "dir.png").mkdir()
+    (base / "file.txt").write_text("x")
+    os.mkfifo(base / "fifo.png")
+    (base / "loop.png").symlink_to(base / "loop.png")
+    pieces = ["dir.png", "file.txt", "fifo.png", "loop.png", "new", ".", "..", "", "x" * 300, "y" * 240,
+              "a\x00b", "ü ñ", "%d", "%04d", "~", "-o", " ", "a.png", "b.rgb", "c.gif", "d.mp4", "e.xyz"]
+    rng = np.random.default_rng(20)
+    for _ in range(400):
+        parts = [pieces[i] for i in rng.integers(0, len(pieces), rng.integers(1, 4))]
+        root = rng.choice([str(base), "/proc", "/sys/kernel", str(base / "file.txt")])
+        text = "/".join([root, *parts])
+        try:
+            target = check_output(text)
+        except OutputError as exc:
+            assert "\n" not in str(exc)
+            continue
+        inside = os.path.realpath(target).startswith(str(base) + os.sep)
+        if not inside or target.suffix.lower() not in (".png", ".rgb"):
+            continue
+        try:
+            write_image(target, NOISE[:4, :4])
+        except OutputError:
+            pass
+        else:
+            assert read_image(target, 4, 4).shape == (4, 4, 3)
+    assert not [n for n in listing(base) if n.rsplit("/", 1)[-1].startswith(".")]

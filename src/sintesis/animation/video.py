@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._atomic import atomic_path, temporary_prefix
+from .._atomic import atomic_path, signals_held, temporary_prefix
 from ..errors import OutputError, ParameterError
 from ..images import write_image
 
@@ -169,8 +169,9 @@ class _Encoder:
                *ENCODER_ARGS[target.suffix.lower()], "-r", str(rate), str(tmp)]
         self.log = tempfile.TemporaryFile()
         try:
-            self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=self.log,
-                                         start_new_session=True)
+            with signals_held():  # an interrupt waits until the process is known, to be stopped
+                self.proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                                             stderr=self.log, start_new_session=True)
         except OSError as exc:
             self.log.close()
             raise OutputError(f"{target}: cannot start the encoder ffmpeg ({exc})") from None
