@@ -141,11 +141,9 @@ ENCODER_ARGS: dict[str, tuple[str, ...]] = {
 
 
 def _ffmpeg() -> str:
-    try:
-        import imageio_ffmpeg
-    except ImportError:  # pragma: no cover - depends on the installation
-        raise ParameterError("video and GIF output need imageio-ffmpeg (pip install 'sintesis[video]'); "
-                             "or write an image sequence such as frames/%04d.png") from None
+    from ..errors import require
+    imageio_ffmpeg = require("imageio_ffmpeg", "video",
+                             "video and GIF output (or write an image sequence such as frames/%04d.png)")
     return imageio_ffmpeg.get_ffmpeg_exe()
 
 
