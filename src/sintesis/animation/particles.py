@@ -268,10 +268,8 @@ class ParticleSystem:
 
 
 def _resolve(ref: str, base: Path | None, label: str) -> Path:
-    base = (base or Path.cwd()).resolve()
-    p = (base / ref).resolve()
-    if not p.is_relative_to(base):
-        raise ParameterError(f"{label}: {ref!r} is outside the scene's folder")
+    from ..scene.paths import resolve_reference
+    p = resolve_reference((base or Path.cwd()).resolve(), ref, label, outside_hint="")
     if not p.is_file():
         raise ParameterError(f"{label}: no such image file {ref!r}")
     return p

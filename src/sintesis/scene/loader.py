@@ -23,6 +23,7 @@ from .camera import Camera
 from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
 from .node import Node
+from .paths import is_file, resolve_reference
 from .scene import Param, Scene, View
 from .schema import CameraSection, MaterialSection, ObjectSection, SceneFile
 from .sections import OBJECT_SECTIONS, SCENE_SECTIONS, SECTIONS
@@ -127,7 +128,7 @@ def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
 
 
 def read_toml(path: Path) -> dict:
-    if not path.is_file():
+    if not is_file(path):
         raise SceneError(f"{path}: no such scene file")
     if path.stat().st_size > limit("SCENE_BYTES"):
         raise SceneError(f"{path}: scene file larger than {limit('SCENE_BYTES')} bytes (SINTESIS_MAX_SCENE_BYTES)")
@@ -169,10 +170,7 @@ def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0, file
         raise SceneError(f"{path}: base: expected the path of another scene file")
     if depth >= MAX_BASE_DEPTH:
         raise SceneError(f"{path}: base: more than {MAX_BASE_DEPTH} levels of base scenes (a cycle?)")
-    folder = path.parent.resolve()
-    base_path = (folder / ref).resolve()
-    if not allow_outside and not base_path.is_relative_to(folder):
-        raise SceneError(f"{path}: base: {ref!r} is outside the scene's folder (use --allow-outside to permit it)")
+    base_path = resolve_reference(path.parent.resolve(), ref, f"{path}: base", allow_outside)
     return merge(read_with_base(base_path, allow_outside, depth + 1, files), raw)
 
 
@@ -220,10 +218,7 @@ class _Builder:
         self.files: list[Path] = []  # every file the scene reads (meshes, images, GLSL): what a watcher watches
 
     def resolve(self, ref: str) -> Path:
-        p = (self.base / ref).resolve()
-        if not self.allow_outside and not p.is_relative_to(self.base):
-            raise SceneError(f"{self.path}: {self.where}{ref!r} is outside the scene's folder "
-                             f"(use --allow-outside to permit it)")
+        p = resolve_reference(self.base, ref, f"{self.path}: {self.where}".removesuffix(": "), self.allow_outside)
         self.files.append(p)
         return p
 
