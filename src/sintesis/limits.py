@@ -17,6 +17,7 @@ PRIMITIVE_VERTICES   4,000,000                    vertices of a generated primit
 SCENE_BYTES          8 MiB                        size of a scene file
 OBJECTS              100,000                      objects in a scene
 DEPTH                64                           nesting depth of ``children``
+NESTING              200                          nesting of arrays/tables in a TOML text or --set
 FRAMES               10,000,000                   frames of one animation render
 PARTICLES            10,000,000                   particles of one system
 TEXTURE3D_SIZE       512                          side of a generated 3D noise texture
@@ -40,6 +41,7 @@ DEFAULTS = {
     "SCENE_BYTES": 8 << 20,
     "OBJECTS": 100_000,
     "DEPTH": 64,
+    "NESTING": 200,
     "FRAMES": 10_000_000,
     "PARTICLES": 10_000_000,
     "TEXTURE3D_SIZE": 512,
