@@ -51,7 +51,9 @@ class FrameRange:
             raise ParameterError(f"frame range {self}: expected a < b in a:b (b is excluded)")
         if self.step < 1:
             raise ParameterError(f"frame range {self}: the step must be ≥ 1")
-        if len(self) > limit("FRAMES"):
+        # Counted here, not by len(): a range past the platform integer (0:99999999999999999999) is refused,
+        # not an OverflowError.
+        if (self.stop - self.start + self.step - 1) // self.step > limit("FRAMES"):
             raise ParameterError(f"frame range {self}: more than {limit('FRAMES'):,} frames (SINTESIS_MAX_FRAMES)")
 
     @classmethod
@@ -60,6 +62,8 @@ class FrameRange:
         m = _RANGE.fullmatch(str(text))
         if not m:
             raise ParameterError(f"frame range {text!r}: expected a:b or a:b:step with integers, e.g. 0:240")
+        if max(len(g or "") for g in m.groups()) > 30:  # int() refuses over 4300 digits; no film is that long
+            raise ParameterError(f"frame range {text[:40]!r}…: numbers of more than 30 digits")
         a, b, s = int(m.group(1)), int(m.group(2)), int(m.group(3) or 1)
         return cls(a, b, s)
 

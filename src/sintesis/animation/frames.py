@@ -63,8 +63,13 @@ class FrameRenderer:
         self.lock = threading.Lock()  # one GL context per process: draw one frame at a time
 
     def render(self, frame: int) -> np.ndarray:
+        from ..errors import SceneError
+        from ..scene.scene import evaluation_error
         with self.lock:
-            return self.renderer.render(self.scene, time=self.job.time(frame))
+            try:
+                return self.renderer.render(self.scene, time=self.job.time(frame))
+            except SceneError as exc:  # say the frame too, not only the time
+                raise evaluation_error(self.scene, exc, self.job.time(frame), frame) from None
 
     def release(self) -> None:
         self.renderer.release()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import re
 
 
@@ -15,3 +16,26 @@ def size(text: str) -> tuple[int, int]:
     if not (1 <= w <= 16384 and 1 <= h <= 16384):
         raise argparse.ArgumentTypeError(f"size {w}x{h}: each side must be 1..16384")
     return w, h
+
+
+def finite(text: str) -> float:
+    """A finite number (``--time``): ``inf`` and ``nan`` are refused here, before any scene is drawn."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+_ADDRESS = re.compile(r"(?:(tcp|tls|ws|wss|ucx)://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9][A-Za-z0-9.\-]*):(\d{1,5})")
+
+
+def scheduler_address(text: str) -> str:
+    """A dask scheduler address ``[tcp://]HOST:PORT`` (tls, ws, wss, ucx too), checked before dask parses it."""
+    m = _ADDRESS.fullmatch(text.strip())
+    if not m or not 1 <= int(m.group(3)) <= 65535:
+        raise argparse.ArgumentTypeError(f"expected an address such as tcp://HOST:8786 (port 1..65535), "
+                                         f"got {text[:80]!r}")
+    return text.strip()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ._args import size
+from ._args import finite, size
 
 
 def add_parser(sub) -> None:
@@ -14,7 +14,7 @@ def add_parser(sub) -> None:
     p.add_argument("x", type=float, help="column, 0 at the left")
     p.add_argument("y", type=float, help="row, 0 at the top")
     p.add_argument("--size", type=size, help="image WIDTHxHEIGHT (default: the scene's [render] size)")
-    p.add_argument("--time", type=float, default=0.0, help="scene time in seconds (default 0)")
+    p.add_argument("--time", type=finite, default=0.0, help="scene time in seconds (default 0)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="override a scene parameter or key (repeatable)")
     p.add_argument("--allow-outside", action="store_true", help="let the scene refer to files outside its folder")

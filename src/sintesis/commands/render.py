@@ -23,7 +23,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ._args import size
+from ._args import finite, scheduler_address, size
 
 WATCH_HELP = """\
 --watch: render once, then watch the scene file and every file it reads (its
@@ -50,7 +50,7 @@ def add_parser(sub) -> None:
                         "or an image sequence such as frames/%%04d.png")
     p.add_argument("--size", type=size, help="WIDTHxHEIGHT (default: the scene's [render] size)")
     p.add_argument("--samples", type=int, help="multisample count (default: the scene's)")
-    p.add_argument("--time", type=float, default=0.0, help="scene time in seconds of a single image (default 0)")
+    p.add_argument("--time", type=finite, default=0.0, help="scene time in seconds of a single image (default 0)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="override a scene parameter or key (repeatable), e.g. --set crane.turn=30")
     p.add_argument("--allow-outside", action="store_true",
@@ -65,7 +65,7 @@ def add_parser(sub) -> None:
                    help="image sequences: skip frames whose files are already complete")
     a.add_argument("--workers", type=int, metavar="N",
                    help="spread the frames over N worker processes on this machine (dask LocalCluster)")
-    a.add_argument("--scheduler", metavar="ADDRESS",
+    a.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address,
                    help="send the frames to a running dask cluster, e.g. tcp://HOST:8786")
     a.add_argument("--progress", action="store_true",
                    help="show the progress bar even when stderr is not a terminal")

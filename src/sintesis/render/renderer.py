@@ -26,7 +26,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from .. import transforms as T
-from ..errors import ContextError, ParameterError
+from ..errors import ContextError, ParameterError, SceneError
 from ..gl.context import Context, GLError, get_context
 from ..gl.resources import MeshCache
 from ..gl.resources_textures import TextureCache
@@ -35,7 +35,7 @@ from ..gl.state import state_of
 from ..gl.target import RenderTarget, read_texture
 from ..scene.camera import Camera
 from ..scene.revision import current as revision
-from ..scene.scene import DrawItem, Scene, View
+from ..scene.scene import DrawItem, Scene, View, evaluation_error
 from . import technique as stages
 from .batching import Batches, draw_batched
 from .faces import face_state
@@ -156,6 +156,8 @@ class Renderer:
                     out.release()
         except GLError as exc:  # out of memory, lost context, a driver's own refusal
             raise ContextError(driver_message(exc)) from None
+        except SceneError as exc:  # an expression failing at this time: name the scene file and the time
+            raise evaluation_error(scene, exc, time) from None
 
     def draw(self, scene: Scene, time: float = 0.0, overrides: Mapping[str, float] | None = None,
              camera: Camera | None = None, target: RenderTarget | None = None) -> list[Frame]:

@@ -109,6 +109,8 @@ def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
         node: Any = raw
         for i, p in enumerate(parts[:-1]):
             nxt = parts[i + 1]
+            if not isinstance(node, (list, dict)):  # a string or number: it has no keys to set
+                raise SceneError(f"{file}: --set {key}: {'.'.join(parts[:i])} is not a table")
             if isinstance(node, list):
                 try:
                     node = node[int(p)]

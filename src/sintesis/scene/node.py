@@ -33,7 +33,10 @@ def _args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
 
 def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
     """One transform operation's matrix. Angles in degrees, as in scene files."""
-    a = _args(op, args, env)
+    try:
+        a = _args(op, args, env)
+    except SceneError as exc:  # an expression that fails: name the operation it belongs to
+        raise SceneError(f"transform.{op}: {exc}") from None
     if op == "translate" and len(a) == 3:
         return T.translate(a)
     if op == "scale" and len(a) in (1, 3):
@@ -107,7 +110,12 @@ class Node(Tracked):
         return m
 
     def is_visible(self, env: Mapping[str, float]) -> bool:
-        return bool(value(self.visible, env)) if isinstance(self.visible, str) else bool(self.visible)
+        if not isinstance(self.visible, str):
+            return bool(self.visible)
+        try:
+            return bool(value(self.visible, env))
+        except SceneError as exc:
+            raise SceneError(f"visible: {exc}") from None
 
     def add(self, *children: "Node") -> "Node":
         self.children.extend(children)

@@ -8,6 +8,7 @@ and in a notebook :mod:`sintesis.notebook` shows it.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterator, Mapping
@@ -99,6 +100,8 @@ class Scene(Tracked):
                 raise SceneError(f"unknown parameter {k!r} (parameters: {', '.join(sorted(self.params)) or 'none'})")
             env[k] = float(v)
         env["time"] = float(time)
+        if not math.isfinite(env["time"]):
+            raise SceneError(f"time must be a finite number of seconds, got {time!r}")
         for sec in _ENV:
             if sec.key in self.extras:
                 env.update(sec.env(self.extras[sec.key], env))
@@ -156,6 +159,16 @@ class Scene(Tracked):
 
         def visit(node: Node, parent: np.ndarray | None, prefix: str) -> None:
             path = f"{prefix}/{node.name}" if prefix else (node.name or f"object{counter[0] + 1}")
+            try:
+                _visit(node, parent, path)
+            except SceneError as exc:  # an expression that fails at this time: say which object
+                if getattr(exc, "object_named", False):
+                    raise
+                err = SceneError(f"object {path!r}: {exc}")
+                err.object_named = True
+                raise err from None
+
+        def _visit(node: Node, parent: np.ndarray | None, path: str) -> None:
             local = node.local_matrix(env)
             if node.transform is not None and (node._static is None or node._static[0] is not node.transform):
                 dynamic[0] = True  # an expression: evaluated again next frame
@@ -201,3 +214,20 @@ class Scene(Tracked):
             pts.append(transform_points(it.model, corners))
         p = np.concatenate(pts)
         return p.min(axis=0), p.max(axis=0)
+
+
+def evaluation_error(scene: "Scene", exc: BaseException, time: float, frame: int | None = None) -> SceneError:
+    """A :class:`SceneError` raised while drawing ``scene`` at ``time``, as one line naming the scene file and
+    the time (and the frame of a film): ``scene.toml: frame 12 (time 0.5 s): object 'arm': transform.rotate_z: …``.
+
+    The message without that prefix stays in the new error's ``detail``, so a caller that knows the frame
+    can say it once (:class:`~sintesis.animation.frames.FrameRenderer`).
+    """
+    detail = getattr(exc, "detail", None) or str(exc)
+    when = f"frame {frame} (time {time:g} s)" if frame is not None else f"time {time:g} s"
+    source = str(scene.source) if getattr(scene, "source", None) is not None else ""
+    if source and detail.startswith(source + ": "):
+        detail = detail[len(source) + 2:]
+    err = SceneError(": ".join(p for p in (source, when, detail) if p))
+    err.detail = detail
+    return err
