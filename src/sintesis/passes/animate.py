@@ -8,8 +8,10 @@ An object's ``animate`` table (scene files) selects what changes:
   ``shininess`` given as expressions of ``time`` and the scene's names, e.g.
   ``alpha = "clamp(time / 2, 0, 1)"``. ``alpha = "…"`` directly on the object is
   the same as ``animate.alpha``. They are evaluated per frame as plain data
-  (:func:`sintesis.scene.sections.animation.material_at`); alpha is clamped to
-  [0, 1], and while it is below 1 the object is drawn with the transparent ones.
+  (:func:`sintesis.scene.sections.animation.material_at`); alpha must stay in
+  [0, 1] and shininess in [0, 10000], as a literal must (a value outside is an
+  error naming the object, the key and the time), and while alpha is below 1 the
+  object is drawn with the transparent ones.
 - ``displace_noise = { s1, s2, velocity, signed, seed }``: Listing 12.1, each
   vertex moved along its normal by ``texture(noise, uv·S1 + velocity·time)·S2``
   (the book adds ``tiempo`` to both coordinates: ``velocity = [1, 1]``); the

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -46,6 +48,13 @@ class Camera:
         self.validate()
 
     def validate(self) -> None:
+        for k in ("near", "far", "fovy", "ortho_height", "left", "right", "bottom", "top"):
+            v = getattr(self, k)
+            if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v)):
+                # An infinite far plane would need its own projection matrix (and every technique that
+                # fits a light or a volume to the view frustum would meet infinity): refused instead.
+                hint = " (an infinite far plane is not supported: give a large one such as 1e6)" if k == "far" else ""
+                raise ParameterError(f"camera: {k} must be a finite number, got {v!r}{hint}")
         d = np.subtract(self.target, self.eye)
         if np.linalg.norm(d) == 0:
             raise ParameterError("camera: eye and target are the same point")

@@ -207,7 +207,8 @@ def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = F
     except SceneError:
         raise
     except SintesisError as exc:
-        raise SceneError(f"{path}: {builder.where}{exc}") from None
+        where = "" if str(exc).startswith(builder.where) else builder.where  # "camera: camera: …" once
+        raise SceneError(f"{path}: {where}{exc}") from None
 
 
 def camera_from(section: CameraSection) -> Camera:

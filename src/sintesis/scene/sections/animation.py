@@ -767,7 +767,7 @@ def material_at(material, env):
     changes: dict[str, Any] = {}
     if anim is not None:
         if anim.alpha is not None:
-            changes["alpha"] = min(1.0, max(0.0, value(anim.alpha, env)))
+            changes["alpha"] = _in_range("alpha", anim.alpha, env, 0.0, 1.0)
         for k in ("ka", "kd", "ks"):
             if getattr(anim, k) is not None:
                 changes[k] = _rgb(getattr(anim, k), env)
@@ -776,8 +776,19 @@ def material_at(material, env):
             changes["color"] = c
             changes.setdefault("kd", c)
         if anim.shininess is not None:
-            changes["shininess"] = min(1e4, max(0.0, value(anim.shininess, env)))
+            changes["shininess"] = _in_range("shininess", anim.shininess, env, 0.0, 1e4)
     return material.with_(**changes) if changes else material
+
+
+def _in_range(key: str, v, env, lo: float, hi: float) -> float:
+    """An expression's value checked against the range a literal of the same key must be in (alpha: 0 … 1)."""
+    from ...errors import SceneError
+    from ..expressions import value
+    x = value(v, env)
+    eps = 1e-9 * max(1.0, abs(hi))  # rounding: 0.5 + 0.5 * cos(t) may come out a hair above 1
+    if not lo - eps <= x <= hi + eps:
+        raise SceneError(f"animate.{key}: {v!r} gives {x:g}; expected {lo:g} … {hi:g}, as for a literal {key}")
+    return min(hi, max(lo, x))
 
 
 def _env_values(section, env):
