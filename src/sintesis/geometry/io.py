@@ -33,14 +33,14 @@ def load_mesh(path: str | Path) -> Mesh:
     if len(verts) > limit("MESH_VERTICES"):
         raise MeshError(f"{p}: {len(verts)} vertices is over the limit of {limit('MESH_VERTICES')} "
                         f"(SINTESIS_MAX_MESH_VERTICES)")
-    attrs = {"position": np.asarray(verts, dtype=np.float32)}
+    attrs = {"position": np.asarray(verts, dtype=np.float64)}  # Mesh casts it, checking the float32 range
     # trimesh keeps normals read from the file (OBJ "vn") in its cache; it never invents them here.
     vn = _obj_normals(p) if p.suffix.lower() == ".obj" else None
     uv = getattr(getattr(loaded, "visual", None), "uv", None)
     if uv is not None and len(uv) == len(verts):
-        attrs["texcoord"] = np.asarray(uv, dtype=np.float32)
+        attrs["texcoord"] = np.asarray(uv, dtype=np.float64)
     if vn is not None and len(vn) == len(verts):
-        attrs["normal"] = np.asarray(vn, dtype=np.float32)
+        attrs["normal"] = np.asarray(vn, dtype=np.float64)
     mesh = Mesh(attrs, np.asarray(faces, dtype=np.uint32).reshape(-1), "triangles", name=p.stem)
     return mesh
 

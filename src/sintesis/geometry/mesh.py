@@ -13,6 +13,8 @@ import numpy as np
 
 from ..errors import MeshError
 
+FLOAT32_MAX = float(np.finfo(np.float32).max)  # the largest coordinate a vertex can hold
+
 MODES = ("points", "lines", "line_strip", "line_loop", "triangles", "triangle_strip", "triangle_fan")
 TRIANGLE_MODES = ("triangles", "triangle_strip", "triangle_fan")  # modes that draw surfaces (lit, culled)
 RESTART = 0xFFFFFFFF  # primitive-restart index for strips (C2.5)
@@ -37,7 +39,15 @@ class Mesh:
         attrs = {}
         n = None
         for k, v in self.attributes.items():
-            a = np.asarray(v, dtype=np.float32)
+            a = np.asarray(v)
+            if a.dtype != np.float32 and a.dtype.kind in "fiu" and a.size:
+                # Checked before the cast: a value beyond float32 (1e300) would become inf with a warning.
+                with np.errstate(invalid="ignore"):
+                    big = float(np.nanmax(np.abs(a), initial=0.0)) if a.dtype.kind == "f" else float(np.abs(a).max())
+                if big > FLOAT32_MAX:
+                    raise MeshError(f"mesh {self.name!r}: attribute {k!r} has a value beyond the float32 range "
+                                    f"(|{big:.3g}| > {FLOAT32_MAX:.3g})")
+            a = np.asarray(a, dtype=np.float32)
             if a.ndim == 1:
                 a = a[:, None]
             if a.ndim != 2 or a.shape[1] > 4:

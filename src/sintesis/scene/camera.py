@@ -42,8 +42,8 @@ class Camera:
             raise ParameterError(f"camera projection {self.projection!r}: expected 'perspective' or 'ortho'")
         for k in ("eye", "target", "up"):
             a = np.asarray(getattr(self, k), dtype=np.float64).reshape(-1)
-            if a.shape != (3,) or not np.all(np.isfinite(a)):
-                raise ParameterError(f"camera {k}: expected 3 finite numbers, got {getattr(self, k)!r}")
+            if a.shape != (3,) or not np.all(np.isfinite(a)) or np.abs(a).max() > 1e30:
+                raise ParameterError(f"camera: {k}: expected 3 finite numbers (|x| ≤ 1e30), got {getattr(self, k)!r}")
             setattr(self, k, tuple(float(x) for x in a))
         self.validate()
 

@@ -526,7 +526,7 @@ def inline_mesh(spec: Mapping[str, Any]) -> Mesh:
             attrs[name] = spec[k]
     try:
         import numpy as np
-        attrs = {k: np.asarray(v, dtype=np.float32) for k, v in attrs.items()}
+        attrs = {k: np.asarray(v, dtype=np.float64) for k, v in attrs.items()}  # Mesh checks the float32 range
         idx = np.asarray(spec["indices"], dtype=np.int64) if "indices" in spec else None
     except (ValueError, TypeError):
         raise SceneError("mesh: positions/colors/normals/texcoords must be lists of equal-length number lists") from None

@@ -16,7 +16,7 @@ import numpy as np
 
 from .. import transforms as T
 from ..errors import SceneError
-from ..geometry.mesh import Mesh
+from ..geometry.mesh import FLOAT32_MAX, Mesh
 from .expressions import value
 from .material import Material
 from .revision import Tracked
@@ -37,6 +37,9 @@ def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
         a = _args(op, args, env)
     except SceneError as exc:  # an expression that fails: name the operation it belongs to
         raise SceneError(f"transform.{op}: {exc}") from None
+    big = max((abs(x) for x in a), default=0.0)
+    if big > FLOAT32_MAX:  # a matrix holds float32: 1e300 would become inf (with numpy's overflow warning)
+        raise SceneError(f"transform.{op}: {big:g} is beyond the float32 range (±{FLOAT32_MAX:.3g})")
     if op == "translate" and len(a) == 3:
         return T.translate(a)
     if op == "scale" and len(a) in (1, 3):
@@ -67,8 +70,16 @@ def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
 
 def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.ndarray:
     m = np.eye(4, dtype=np.float64)
-    for op, args in ops:
-        m = m @ op_matrix(op, args, env)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for op, args in ops:
+            m = m @ op_matrix(op, args, env)
+    return checked_float32(m, "transform")
+
+
+def checked_float32(m: np.ndarray, what: str) -> np.ndarray:
+    """A matrix as float32, or a :class:`SceneError` when a product overflowed (scale 1e30 twice)."""
+    if not np.all(np.isfinite(m)) or np.abs(m).max() > FLOAT32_MAX:
+        raise SceneError(f"{what}: the matrix overflows the float32 range (±{FLOAT32_MAX:.3g})")
     return m.astype(np.float32)
 
 

@@ -172,7 +172,13 @@ class Scene(Tracked):
             local = node.local_matrix(env)
             if node.transform is not None and (node._static is None or node._static[0] is not node.transform):
                 dynamic[0] = True  # an expression: evaluated again next frame
-            world = local if parent is None else parent @ local
+            if parent is None:
+                world = local
+            else:
+                with np.errstate(over="ignore", invalid="ignore"):
+                    world = parent @ local
+                if world is not local and not np.all(np.isfinite(world)):
+                    raise SceneError("transform: the matrix times its parent's overflows the float32 range")
             counter[0] += 1
             ident = counter[0]
             if isinstance(node.visible, str):
