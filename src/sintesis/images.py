@@ -21,33 +21,60 @@ from .limits import limit
 _FORMATS = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG", ".bmp": "BMP", ".tif": "TIFF", ".tiff": "TIFF"}
 
 
+def check_size(p: Path, width: int, height: int, max_side: int | None = None) -> None:
+    """Refuse an image of ``width``×``height`` over ``SINTESIS_MAX_IMAGE_PIXELS`` (or a side over ``max_side``)
+    — called with the sizes a header or the file size says, before anything is decoded or read."""
+    if width * height > limit("IMAGE_PIXELS"):
+        raise ImageError(f"{p}: {width}×{height} is over the image limit of {limit('IMAGE_PIXELS'):,} pixels "
+                         f"(SINTESIS_MAX_IMAGE_PIXELS)")
+    if max_side is not None and max(width, height) > max_side:
+        raise ImageError(f"{p}: {width}×{height} is larger than the texture limit of {max_side} pixels a side "
+                         f"(the GL's GL_MAX_TEXTURE_SIZE, or SINTESIS_MAX_TEXTURE_SIZE)")
+
+
 def read_image(path: str | Path, width: int | None = None, height: int | None = None,
-               channels: int | None = None) -> np.ndarray:
+               channels: int | None = None, max_side: int | None = None) -> np.ndarray:
     """Read an image file to a uint8 array (H, W, C).
 
     ``.rgb`` files are the raw RGB bytes of Listing 6.1 and need ``width`` and
-    ``height``. ``channels`` (1, 3 or 4) converts on the way in.
+    ``height``. ``channels`` (1, 3 or 4) converts on the way in. Sizes are checked
+    before the pixels are read: the pixel limit (``SINTESIS_MAX_IMAGE_PIXELS``) and
+    ``max_side`` (a texture's, see :func:`sintesis.limits.texture_side`) from the
+    file's header, a raw file's length from its size on disk.
     """
     p = Path(path)
-    if not p.is_file():
-        raise ImageError(f"{p}: no such image file")
+    try:
+        if not p.is_file():
+            raise ImageError(f"{p}: no such image file")
+        size = p.stat().st_size
+    except (OSError, ValueError) as exc:  # a name too long, a link loop
+        raise ImageError(f"{p}: cannot read ({getattr(exc, 'strerror', None) or exc})") from None
     if p.suffix.lower() == ".rgb":
         if width is None or height is None:
             raise ImageError(f"{p}: a raw .rgb file needs its width and height")
         if not (isinstance(width, int) and isinstance(height, int)) or width < 1 or height < 1:
             raise ImageError(f"{p}: raw .rgb width and height must be positive integers, got {width!r}×{height!r}")
+        check_size(p, width, height, max_side)
+        if size != width * height * 3:  # from the file's size: a sparse 10 GiB file is never read
+            raise ImageError(f"{p}: raw .rgb has {size} bytes, expected {width}×{height}×3 = {width * height * 3}")
         data = p.read_bytes()
-        if width * height > limit("IMAGE_PIXELS"):
-            raise ImageError(f"{p}: {width}×{height} is over the image limit of {limit('IMAGE_PIXELS')} pixels "
-                             f"(SINTESIS_MAX_IMAGE_PIXELS)")
-        if len(data) != width * height * 3:
-            raise ImageError(f"{p}: raw .rgb has {len(data)} bytes, expected {width}×{height}×3 = {width * height * 3}")
+        if len(data) != size:  # pragma: no cover - the file changed while being read
+            raise ImageError(f"{p}: raw .rgb changed size while it was read")
         a = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3)
     else:
+        import warnings
         from PIL import Image, UnidentifiedImageError
         Image.MAX_IMAGE_PIXELS = limit("IMAGE_PIXELS")
         try:
-            with Image.open(p) as im:
+            with warnings.catch_warnings():
+                # Pillow only warns between 1× and 2× its limit (and decodes): here that is our error.
+                warnings.simplefilter("error", Image.DecompressionBombWarning)
+                try:
+                    im = Image.open(p)
+                except Image.DecompressionBombWarning as exc:
+                    raise Image.DecompressionBombError(str(exc)) from None
+            with im:
+                check_size(p, im.width, im.height, max_side)  # from the header: nothing decoded yet
                 im.load()
                 if im.mode in ("RGBA", "LA", "PA") or "transparency" in im.info:
                     mode = "RGBA"
@@ -56,7 +83,13 @@ def read_image(path: str | Path, width: int | None = None, height: int | None = 
                 else:
                     mode = "RGB"
                 a = np.asarray(im.convert(mode))
-        except (UnidentifiedImageError, OSError, ValueError, SyntaxError, EOFError, Image.DecompressionBombError,
+        except Image.DecompressionBombError as exc:  # Pillow's words: "Image size (N pixels) exceeds …"
+            import re
+            n = re.search(r"\((\d+) pixels\)", str(exc))
+            size = f"{int(n.group(1)):,} pixels " if n else ""
+            raise ImageError(f"{p}: {size}over the image limit of {limit('IMAGE_PIXELS'):,} pixels "
+                             f"(SINTESIS_MAX_IMAGE_PIXELS)") from None
+        except (UnidentifiedImageError, OSError, ValueError, SyntaxError, EOFError,
                 struct_error) as exc:  # Pillow reports damaged files in all of these
             raise ImageError(f"{p}: not a readable image ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})") from None
     if a.ndim == 2:

@@ -22,10 +22,14 @@ FRAMES               10,000,000                   frames of one animation render
 PARTICLES            10,000,000                   particles of one system
 TEXTURE3D_SIZE       512                          side of a generated 3D noise texture
 GLSL_BYTES           1 MiB                        size of one GLSL file (a reader's or an include)
+TEXTURE_SIZE         16384                        side of an image read as a texture (and the GL's own)
+ARRAY_BYTES          1 GiB                        a ``.npy`` array read (displacement field), from its header
 ===================  ===========================  ==============================================
 
 The GL driver's own limits (``GL_MAX_TEXTURE_SIZE``, ``GL_MAX_3D_TEXTURE_SIZE``,
-``GL_MAX_SAMPLES``, printed by ``sintesis info``) apply on top of these.
+``GL_MAX_SAMPLES``, printed by ``sintesis info``) apply on top of these; once a
+context exists its ``GL_MAX_TEXTURE_SIZE`` is noted (:func:`note_driver`) so an
+image too large for it is refused from its header, before it is decoded.
 """
 
 from __future__ import annotations
@@ -46,7 +50,21 @@ DEFAULTS = {
     "PARTICLES": 10_000_000,
     "TEXTURE3D_SIZE": 512,
     "GLSL_BYTES": 1 << 20,
+    "TEXTURE_SIZE": 16384,
+    "ARRAY_BYTES": 1 << 30,
 }
+
+_DRIVER: dict[str, int] = {}  # the GL's own limits, noted when a context is made
+
+
+def note_driver(name: str, value: int) -> None:
+    """Record a limit of the GL driver in use (``GL_MAX_TEXTURE_SIZE``), for checks made before GL is reached."""
+    _DRIVER[name] = int(value)
+
+
+def texture_side() -> int:
+    """The largest side an image read as a texture may have: ``SINTESIS_MAX_TEXTURE_SIZE`` and the GL's own."""
+    return min(limit("TEXTURE_SIZE"), _DRIVER.get("GL_MAX_TEXTURE_SIZE", limit("TEXTURE_SIZE")))
 
 
 def limit(name: str) -> int:

@@ -74,6 +74,7 @@ def get_context() -> moderngl.Context:
                     else:
                         os.environ["EGL_PLATFORM"] = env_backup
             _context, _backend = ctx, label
+            _note_limits(ctx)
             return ctx
         raise ContextError(
             "no OpenGL 3.3 context could be created (tried " + "; ".join(failures) + "); "
@@ -85,6 +86,16 @@ def use_context(ctx: moderngl.Context, backend: str = "external") -> None:
     """Make sintesis render with a context created elsewhere (a window's)."""
     global _context, _backend
     _context, _backend = ctx, backend
+    _note_limits(ctx)
+
+
+def _note_limits(ctx) -> None:
+    """Tell :mod:`sintesis.limits` this GL's texture size, so images are checked from their headers."""
+    from ..limits import note_driver
+    try:
+        note_driver("GL_MAX_TEXTURE_SIZE", ctx.info["GL_MAX_TEXTURE_SIZE"])
+    except Exception:  # pragma: no cover - a context without the query: the upload still checks
+        pass
 
 
 def backend() -> str | None:

@@ -123,10 +123,11 @@ def face_index(name: str | int) -> int:
 
 
 def _read_face(path: Path) -> np.ndarray:
+    from ..limits import texture_side
     if path.suffix.lower() == ".rgb":
-        n = math.isqrt(path.stat().st_size // 3)
-        return read_image(path, width=n, height=n)
-    return read_image(path)
+        n = max(1, math.isqrt(path.stat().st_size // 3))
+        return read_image(path, width=n, height=n, max_side=texture_side())
+    return read_image(path, max_side=texture_side())
 
 
 def load_cubemap(folder: str | Path, filter: str = "linear") -> CubeMap:

@@ -184,5 +184,6 @@ def load_texture(path: str | Path, width: int | None = None, height: int | None 
     if unknown:
         raise ParameterError(f"{path}: unknown texture option(s) {', '.join(sorted(unknown))} "
                              f"(expected {', '.join(SAMPLER_KEYS)}, wrap)")
-    image = read_image(path, width=width, height=height, channels=channels)
+    from ..limits import texture_side
+    image = read_image(path, width=width, height=height, channels=channels, max_side=texture_side())
     return Texture2D(image, name=str(path), **sampler)
