@@ -197,6 +197,7 @@ def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: b
 def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = False) -> Scene:
     """A :class:`Scene` from an already parsed scene-file table (as ``tomllib`` returns it); ``path`` names it in errors."""
     path = Path(path)
+    check_object_count(raw, path)  # on the parsed document, before anything is validated or built
     try:
         doc = SceneFile.model_validate(raw)
     except ValidationError as exc:
@@ -209,6 +210,21 @@ def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = F
     except SintesisError as exc:
         where = "" if str(exc).startswith(builder.where) else builder.where  # "camera: camera: …" once
         raise SceneError(f"{path}: {where}{exc}") from None
+
+
+def check_object_count(raw: Mapping, path: Path | str) -> None:
+    """Refuse more than ``SINTESIS_MAX_OBJECTS`` objects (``children`` included), counted without recursion."""
+    most = limit("OBJECTS")
+    stack = [raw.get("objects")] if isinstance(raw, Mapping) else []
+    count = 0
+    while stack:
+        objects = stack.pop()
+        if not isinstance(objects, list):
+            continue
+        count += len(objects)
+        if count > most:
+            raise SceneError(f"{path}: more than {most} objects (SINTESIS_MAX_OBJECTS)")
+        stack.extend(o.get("children") for o in objects if isinstance(o, Mapping))
 
 
 def camera_from(section: CameraSection) -> Camera:

@@ -349,10 +349,8 @@ def _volume(v: Any, label: str, resolve):
         if path.suffix.lower() != ".npy" or not path.is_file():
             raise SceneError(f"{label}: a sampler3D takes a .npy file of shape (depth, height, width[, channels]); "
                              f"no such file {str(v)!r}")
-        try:
-            v = np.load(path, allow_pickle=False)
-        except (OSError, ValueError) as exc:
-            raise SceneError(f"{label}: {path.name}: not a readable .npy array ({exc})") from None
+        from .arrays import read_npy
+        v = read_npy(path, f"{label}: {path.name}", SceneError)  # its header checked before it is read
     if isinstance(v, np.ndarray) and v.ndim in (3, 4):
         try:
             return Texture3D(v, filter="linear", name=label)

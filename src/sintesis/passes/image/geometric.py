@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from ...errors import ParameterError
+from ...limits import limit
 from ...gl.context import Context
 from ...gl.resources import MODES
 from ...gl.sampling import set_sampling
@@ -250,9 +251,13 @@ def load_displacement(path: str | Path, grid: tuple[int, int] | None = None) -> 
     p = Path(path)
     if not p.is_file():
         raise ParameterError(f"{p}: no such displacement file")
+    if p.suffix.lower() != ".npy" and p.stat().st_size > limit("ARRAY_BYTES"):
+        raise ParameterError(f"{p}: a displacement text file larger than {limit('ARRAY_BYTES'):,} bytes "
+                             f"(SINTESIS_MAX_ARRAY_BYTES)")
     try:
         if p.suffix.lower() == ".npy":
-            a = np.load(p, allow_pickle=False)
+            from ...scene.arrays import read_npy
+            a = read_npy(p, str(p), ParameterError)  # shape × itemsize from the header, before any allocation
         else:
             a = np.loadtxt(p, dtype=np.float64, comments="#", delimiter=None if p.suffix.lower() != ".csv" else ",",
                            ndmin=2)
