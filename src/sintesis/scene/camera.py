@@ -54,7 +54,8 @@ class Camera:
                 # An infinite far plane would need its own projection matrix (and every technique that
                 # fits a light or a volume to the view frustum would meet infinity): refused instead.
                 hint = " (an infinite far plane is not supported: give a large one such as 1e6)" if k == "far" else ""
-                raise ParameterError(f"camera: {k} must be a finite number, got {v!r}{hint}")
+                key = "height" if k == "ortho_height" else k  # the scene file's name for it
+                raise ParameterError(f"camera: {key} must be a finite number, got {v!r}{hint}")
         d = np.subtract(self.target, self.eye)
         if np.linalg.norm(d) == 0:
             raise ParameterError("camera: eye and target are the same point")
