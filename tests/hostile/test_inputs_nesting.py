@@ -63,3 +63,20 @@ def test_nesting_at_the_limit_still_loads(tmp_path):
     load_scene(ok)
     with pytest.raises(SceneError, match="SINTESIS_MAX_NESTING"):
         check_nesting("x = " + "[" * (limit("NESTING") + 1) + "]" * (limit("NESTING") + 1), "t")
+
+
+def test_dotted_keys_inside_inline_tables_are_measured_after_parsing(tmp_path, out, run_cli):
+    """150 inline tables, each opened by a 40-part dotted key: 6,000 levels that no bracket shows.
+    The scan sees long dotted keys and the parsed document's depth is measured (without recursion)."""
+    key = ".".join(["a"] * 40)
+    path = scene(tmp_path, "[params]\nx = " + ("{ " + key + " = ") * 150 + "1" + "}" * 150 + "\n")
+    refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "SINTESIS_MAX_NESTING"))
+
+
+def test_scan_edge_cases():
+    """A long ordinary scene, brackets in strings and comments, stray closers."""
+    text = SCENE + '[[objects]]\nmesh = "cube"\ncolor = [0.5, 0.5, 0.5]\n' * 20_000
+    assert nesting_depth(text) == 2
+    assert nesting_depth('x = "' + "[" * 10_000 + '"') == 0  # brackets in strings do not count
+    assert nesting_depth("# " + "{" * 10_000) == 0  # nor in comments
+    assert nesting_depth("x = [" + "]" * 500 + "[" * 300) == 300  # stray closers clamp at zero

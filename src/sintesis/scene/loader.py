@@ -22,7 +22,7 @@ from ..geometry.primitives import PRIMITIVES, make_primitive
 from .camera import Camera
 from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
-from .nesting import check_nesting
+from .nesting import check_document, check_nesting
 from .node import Node
 from .paths import is_file, resolve_reference
 from .scene import Param, Scene, View
@@ -64,9 +64,13 @@ def format_validation(err: ValidationError, file: Path | str) -> str:
 
 def parse_value(text: str) -> Any:
     """A ``--set`` value: a TOML value (number, array, boolean, quoted string) or a bare string."""
-    check_nesting(text, f"--set value {text[:20]!r}…" if len(text) > 20 else f"--set value {text!r}")
+    what = f"--set value {text[:20]!r}…" if len(text) > 20 else f"--set value {text!r}"
+    dotted = check_nesting(text, what)
     try:
-        return tomllib.loads(f"v = {text}")["v"]
+        value = tomllib.loads(f"v = {text}")["v"]
+        if dotted:
+            check_document(value, what)
+        return value
     except tomllib.TOMLDecodeError:
         return text
     except RecursionError:
@@ -142,13 +146,16 @@ def read_toml(path: Path) -> dict:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError:
         raise SceneError(f"{path}: not a UTF-8 text file") from None
-    check_nesting(text, str(path))  # before any parser recurses into it
+    dotted = check_nesting(text, str(path))  # before any parser recurses into it
     try:
-        return tomllib.loads(text)
+        doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SceneError(f"{path}: not valid TOML: {exc}") from None
     except RecursionError:  # SINTESIS_MAX_NESTING raised past what the parser's stack holds
         raise SceneError(f"{path}: nested too deeply for the TOML parser (lower SINTESIS_MAX_NESTING)") from None
+    if dotted:  # dotted keys inside inline tables nest deeper than any bracket shows
+        check_document(doc, str(path))
+    return doc
 
 
 MAX_BASE_DEPTH = 8

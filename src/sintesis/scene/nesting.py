@@ -8,65 +8,64 @@ outside strings and comments, and the parts of dotted keys and table headers
 deeper than ``SINTESIS_MAX_NESTING`` (default 200: room for ``children``
 nested ``SINTESIS_MAX_DEPTH`` = 64 deep, two levels each). It runs on the text,
 whatever parser reads it afterwards; :func:`document_depth` measures an already
-parsed document without recursing (dotted keys build nesting no bracket shows).
+parsed document without recursing (dotted keys inside inline tables build
+nesting that no bracket shows: :func:`check_document` is run on what the
+parser returns when the text has such keys).
+
+The scan is done by the regular-expression engine and numpy (strings and
+comments removed, then a running sum over the brackets), so it costs a
+fraction of the parse.
 """
 
 from __future__ import annotations
 
+import re
 from typing import Any
+
+import numpy as np
 
 from ..errors import SceneError
 from ..limits import limit
 
-_OPEN = {"[": "]", "{": "}"}
+# Strings and comments, removed before brackets are counted.
+_STRINGS = re.compile(
+    r'"""(?:[^"\\]|\\.|"(?!""))*(?:"""|\Z)'  # multi-line basic string
+    r"|'''[\s\S]*?(?:'''|\Z)"  # multi-line literal string
+    r'|"(?:[^"\\\n]|\\.)*(?:"|$)'  # basic string (unterminated: to the end of the line)
+    r"|'[^'\n]*(?:'|$)"  # literal string
+    r"|#[^\n]*",  # comment
+    re.M)
+_DOT_DOT = re.compile(r"\.[ \t]*[\w-]+[ \t]*\.")  # a quick look for a key of three parts or more
+_DOTTED = re.compile(r"(?:[\w-]+[ \t]*\.[ \t]*){2,}[\w-]+")  # such a key: a.b.c
+_STEP = np.zeros(256, dtype=np.int8)
+_STEP[[ord("["), ord("{")]] = 1
+_STEP[[ord("]"), ord("}")]] = -1
+
+
+def _scan(text: str) -> tuple[int, int]:
+    """(deepest bracket nesting, most parts of one dotted key) of a TOML text, strings and comments removed."""
+    bare = _STRINGS.sub(" ", text)
+    steps = _STEP[np.frombuffer(bare.encode("utf-8", "replace"), dtype=np.uint8)]
+    deepest = 0
+    if steps.size:
+        level = np.cumsum(steps, dtype=np.int64)
+        # The depth with stray closers clamped at zero: level − min(0, the lowest level so far).
+        deepest = int((level - np.minimum(np.minimum.accumulate(level), 0)).max())
+    parts = 1
+    if _DOT_DOT.search(bare):
+        parts = max((m.group().count(".") + 1 for m in _DOTTED.finditer(bare)), default=1)
+    return deepest, parts
 
 
 def nesting_depth(text: str) -> int:
-    """The deepest nesting of ``[``/``{`` (and of dotted key parts) in a TOML text, strings and comments skipped.
+    """How deeply a TOML text nests: its brackets and braces (outside strings and comments) plus the
+    parts of its longest dotted key of three parts or more (``a.b.c = 1``).
 
-    A tolerant scan, not a parser: on malformed text it still returns a number,
-    which is all a limit needs (the parser reports the malformation).
+    A tolerant scan, not a parser: on malformed text it still returns a number, which is all a
+    limit needs (the parser reports the malformation).
     """
-    depth = deepest = 0
-    i, n = 0, len(text)
-    key_parts = 0  # dots in the key being read at this level: ``a.b.c = 1`` nests 3 deep
-    while i < n:
-        c = text[i]
-        if c == "#":
-            j = text.find("\n", i)
-            i = n if j < 0 else j
-            continue
-        if c in "\"'":
-            triple = text.startswith(c * 3, i)
-            quote = c * 3 if triple else c
-            j = i + len(quote)
-            while j < n:
-                if c == '"' and text[j] == "\\":
-                    j += 2
-                    continue
-                if text.startswith(quote, j):
-                    break
-                if not triple and text[j] == "\n":
-                    break  # an unterminated single-line string: the parser will say so
-                j += 1
-            i = j + len(quote)
-            continue
-        if c in _OPEN:
-            depth += 1
-            deepest = max(deepest, depth + key_parts)
-        elif c in "]}":
-            depth = max(0, depth - 1)
-        elif c == ".":
-            # A dot between key parts (not in a number: 1.5, 1e-3.. have a digit before it).
-            prev = text[i - 1] if i else ""
-            nxt = text[i + 1] if i + 1 < n else ""
-            if not (prev.isdigit() and nxt.isdigit()):
-                key_parts += 1
-                deepest = max(deepest, depth + key_parts + 1)
-        elif c in "=,\n":
-            key_parts = 0
-        i += 1
-    return deepest
+    deepest, parts = _scan(text)
+    return deepest + (parts if parts > 2 else 0)
 
 
 def document_depth(doc: Any) -> int:
@@ -84,15 +83,27 @@ def document_depth(doc: Any) -> int:
     return deepest - 1 if deepest else 0  # the document's own top-level table is not a level
 
 
-def check_nesting(text: str, what: str) -> None:
-    """Refuse a TOML text nested deeper than ``SINTESIS_MAX_NESTING``; ``what`` names it in the message."""
+def _refuse(what: str, most: int):
+    raise SceneError(f"{what}: nested more than {most} levels deep (SINTESIS_MAX_NESTING)")
+
+
+def check_nesting(text: str, what: str) -> bool:
+    """Refuse a TOML text nested deeper than ``SINTESIS_MAX_NESTING``; ``what`` names it in the message.
+
+    Returns whether the text has dotted keys of three parts or more, whose full depth only the
+    parsed document shows: then call :func:`check_document` on what the parser returns.
+    """
     most = limit("NESTING")
-    if len(text) > most and nesting_depth(text) > most:
-        raise SceneError(f"{what}: nested more than {most} levels deep (SINTESIS_MAX_NESTING)")
+    if len(text) <= most:
+        return False  # too short to nest deeper than the limit
+    deepest, parts = _scan(text)
+    if deepest + (parts if parts > 2 else 0) > most:
+        _refuse(what, most)
+    return parts > 2
 
 
 def check_document(doc: Any, what: str) -> None:
     """The same limit on a parsed document (a Python dict, or what dotted keys built)."""
     most = limit("NESTING")
     if document_depth(doc) > most:
-        raise SceneError(f"{what}: nested more than {most} levels deep (SINTESIS_MAX_NESTING)")
+        _refuse(what, most)
