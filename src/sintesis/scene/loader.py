@@ -250,8 +250,9 @@ class _Builder:
         self.count = 0
         self.files: list[Path] = []  # every file the scene reads (meshes, images, GLSL): what a watcher watches
 
-    def resolve(self, ref: str) -> Path:
-        p = resolve_reference(self.base, ref, f"{self.path}: {self.where}".removesuffix(": "), self.allow_outside)
+    def resolve(self, ref: str, key: str = "") -> Path:
+        what = f"{self.path}: {self.where}{key}".removesuffix(": ")
+        p = resolve_reference(self.base, ref, what, self.allow_outside)
         self.files.append(p)
         return p
 
@@ -428,7 +429,7 @@ class _Builder:
             bound = []
             for k, t in enumerate(texs):
                 spec = {"file": t} if isinstance(t, str) else t.model_dump()
-                spec["path"] = self.resolve(spec["file"])
+                spec["path"] = self.resolve(spec["file"], "texture")
                 if not spec["path"].is_file():
                     raise SceneError(f"{self.path}: {self.where}texture: no such image file {spec['file']!r}")
                 spec["unit"] = k if spec.get("unit") is None else spec["unit"]
@@ -475,13 +476,13 @@ class _Builder:
             if spec in PRIMITIVES or "." not in spec and "/" not in spec:
                 m = make_primitive(spec)
             else:
-                m = load_mesh(self.resolve(spec))
+                m = load_mesh(self.resolve(spec, "mesh"))
         elif isinstance(spec, dict):
             spec = dict(spec)
             if "primitive" in spec:
                 m = make_primitive(spec.pop("primitive"), **spec)
             elif "file" in spec:
-                m = load_mesh(self.resolve(spec["file"]))
+                m = load_mesh(self.resolve(spec["file"], "mesh.file"))
             elif "patch" in spec:
                 from ..curves import surfaces  # chapter 11
                 m = surfaces.from_spec(spec)
