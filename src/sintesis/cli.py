@@ -49,6 +49,15 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+# Characters str.splitlines() and terminals break lines at, besides "\n": shown escaped, so a user's text
+# inside a message (a --set key with \x85 in it) cannot make one error two lines.
+_BREAKS = {c: repr(c)[1:-1] for c in "\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"}
+
+
+def _lines(message: str) -> list[str]:
+    return [line.translate(str.maketrans(_BREAKS)) for line in message.split("\n") if line.strip()]
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     first = next((a for a in argv if not a.startswith("-")), None)
@@ -64,7 +73,7 @@ def main(argv: list[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except SintesisError as exc:
         # One line per problem: a reader's shader that fails to compile lists each error (file:line).
-        for line in str(exc).splitlines() or [type(exc).__name__]:
+        for line in _lines(str(exc)) or [type(exc).__name__]:
             print(f"sintesis {args.command}: error: {line}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -25,6 +25,8 @@ CASES = {  # arguments after the scene file → what the line must name
     "--size 0x0": (["--size", "0x0"], ("--size",)),
     "--size of 5000 digits": (["--size", "9" * 5000 + "x1"], ("--size",)),
     "--fps inf": (["--frames", "0:2", "--fps", "inf"], ("fps",)),
+    "--set key with a NEL line break": (["--set", "0\x850=1"], ("--set", "\\x85")),
+    "--set key with a line separator": (["--set", "a\u2028b=1"], ("--set", "\\u2028")),
 }
 
 
