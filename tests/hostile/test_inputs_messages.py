@@ -83,3 +83,10 @@ def test_camera_path_at_infinite_time_is_refused_without_numpy_warnings(tmp_path
         with pytest.raises(SceneError, match="finite"):
             sc.camera_at(sc.env(float("inf")))
         assert np.isfinite(sc.camera_at(sc.env(1e12)).eye).all()  # large and finite is fine
+
+
+def test_light_expression_error_names_the_light(tmp_path, out, run_cli):
+    path = scene(tmp_path, text=scene(tmp_path).read_text() +
+                 '[[lights]]\ntype = "point"\nposition = ["1/(time - 1)", 2.0, 3.0]\n')
+    refused(run_cli, out, path, "--frames", "0:30", "-o", out / "film.mp4",
+            names=("scene.toml", "frame 24", "lights[0]", "1/(time - 1)"))

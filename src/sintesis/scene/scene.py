@@ -117,7 +117,13 @@ class Scene(Tracked):
 
     def lights_at(self, env: Mapping[str, float]) -> list[Light]:
         """The lights with their expression-valued positions and directions evaluated in ``env``."""
-        return [l.at(env) for l in self.lights]
+        out = []
+        for i, light in enumerate(self.lights):
+            try:
+                out.append(light.at(env))
+            except SceneError as exc:  # an expression failing at this time: say which light
+                raise SceneError(f"lights[{i}]: {exc}") from None
+        return out
 
     def set_param(self, name: str, v: float) -> float:
         if name not in self.params:
