@@ -69,8 +69,13 @@ class FrameRenderer:
 
     def render(self, frame: int) -> np.ndarray:
         """Frame ``frame`` of the job as RGBA uint8 (H, W, 4)."""
+        from ..errors import SceneError
+        from ..scene.scene import evaluation_error
         with self.lock:
-            return self.renderer.render(self.scene, time=self.job.time(frame))
+            try:
+                return self.renderer.render(self.scene, time=self.job.time(frame))
+            except SceneError as exc:  # say the frame too, not only the time
+                raise evaluation_error(self.scene, exc, self.job.time(frame), frame) from None
 
     def release(self) -> None:
         """Free the renderer."""

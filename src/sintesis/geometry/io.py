@@ -319,17 +319,18 @@ def _trimesh_mesh(p: Path) -> Mesh:
     faces = getattr(loaded, "faces", None)
     if verts is None or faces is None or len(verts) == 0 or len(faces) == 0:
         raise MeshError(f"{p}: the file has no triangles")
+    _check_vertices(p, len(verts))
     return _from_trimesh(loaded, p.stem)
 
 
 def _from_trimesh(loaded, name: str) -> Mesh:
     verts = np.asarray(loaded.vertices)
-    attrs = {"position": np.asarray(verts, dtype=np.float32)}
+    attrs = {"position": np.asarray(verts, dtype=np.float64)}  # Mesh casts it, checking the float32 range
     uv = getattr(getattr(loaded, "visual", None), "uv", None)
     if uv is not None and len(uv) == len(verts):
-        attrs["texcoord"] = np.asarray(uv, dtype=np.float32)[:, :2]
+        attrs["texcoord"] = np.asarray(uv, dtype=np.float64)[:, :2]
     # normals stored in the file (glTF NORMAL, PLY nx/ny/nz) are in trimesh's cache; it never invents them here
     vn = loaded._cache.cache.get("vertex_normals") if hasattr(loaded, "_cache") else None
     if vn is not None and len(vn) == len(verts):
-        attrs["normal"] = np.asarray(vn, dtype=np.float32)
+        attrs["normal"] = np.asarray(vn, dtype=np.float64)
     return Mesh(attrs, np.asarray(loaded.faces, dtype=np.uint32).reshape(-1), "triangles", name=name)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -46,8 +48,8 @@ class Camera:
                 a = np.asarray(getattr(self, k), dtype=np.float64).reshape(-1)
             except (TypeError, ValueError):
                 a = np.empty(0)
-            if a.shape != (3,) or not np.all(np.isfinite(a)):
-                raise ParameterError(f"camera {k}: expected 3 finite numbers, got {getattr(self, k)!r}")
+            if a.shape != (3,) or not np.all(np.isfinite(a)) or np.abs(a).max() > 1e30:
+                raise ParameterError(f"camera: {k}: expected 3 finite numbers (|x| ≤ 1e30), got {getattr(self, k)!r}")
             setattr(self, k, tuple(float(x) for x in a))
         for k in ("fovy", "near", "far", "ortho_height", "left", "right", "bottom", "top"):
             v = getattr(self, k)
@@ -60,7 +62,15 @@ class Camera:
         self.validate()
 
     def validate(self) -> None:
-        """Raise a ParameterError if the camera cannot make a view (eye on target, near ≥ far …)."""
+        """Raise a ParameterError if the camera cannot make a view (eye on target, near ≥ far, a plane not finite …)."""
+        for k in ("near", "far", "fovy", "ortho_height", "left", "right", "bottom", "top"):
+            v = getattr(self, k)
+            if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v)):
+                # An infinite far plane would need its own projection matrix (and every technique that
+                # fits a light or a volume to the view frustum would meet infinity): refused instead.
+                hint = " (an infinite far plane is not supported: give a large one such as 1e6)" if k == "far" else ""
+                key = "height" if k == "ortho_height" else k  # the scene file's name for it
+                raise ParameterError(f"camera: {key} must be a finite number, got {v!r}{hint}")
         d = np.subtract(self.target, self.eye)
         if np.linalg.norm(d) == 0:
             raise ParameterError("camera: eye and target are the same point")

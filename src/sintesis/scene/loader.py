@@ -23,7 +23,9 @@ from ..geometry.primitives import PRIMITIVES, make_primitive
 from .camera import Camera
 from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
+from .nesting import check_document, check_nesting
 from .node import Node
+from .paths import is_file, resolve_reference
 from .scene import Param, Scene, View
 from .schema import CameraSection, MaterialSection, ObjectSection, SceneFile
 from .sections import OBJECT_SECTIONS, SCENE_SECTIONS, SECTIONS
@@ -109,10 +111,17 @@ def format_validation(err: ValidationError, file: Path | str) -> str:
 
 def parse_value(text: str) -> Any:
     """A ``--set`` value: a TOML value (number, array, boolean, quoted string) or a bare string."""
+    what = f"--set value {text[:20]!r}…" if len(text) > 20 else f"--set value {text!r}"
+    dotted = check_nesting(text, what)
     try:
-        return tomllib.loads(f"v = {text}")["v"]
+        value = tomllib.loads(f"v = {text}")["v"]
+        if dotted:
+            check_document(value, what)
+        return value
     except tomllib.TOMLDecodeError:
         return text
+    except RecursionError:
+        raise SceneError(f"--set value: nested too deeply for the TOML parser (lower SINTESIS_MAX_NESTING)") from None
 
 
 def _flatten_params(raw: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -151,6 +160,8 @@ def apply_overrides(raw: dict, sets: Iterable[str], file: Path | str) -> dict:
         node: Any = raw
         for i, p in enumerate(parts[:-1]):
             nxt = parts[i + 1]
+            if not isinstance(node, (list, dict)):  # a string or number: it has no keys to set
+                raise SceneError(f"{file}: --set {key}: {'.'.join(parts[:i])} is not a table")
             if isinstance(node, list):
                 try:
                     node = node[int(p)]
@@ -206,7 +217,7 @@ def _check_param_value(key: str, val: Any, spec: Any, file: Path | str) -> None:
 
 
 def read_toml(path: Path) -> dict:
-    if not path.is_file():
+    if not is_file(path):
         raise SceneError(f"{path}: no such scene file")
     if path.stat().st_size > limit("SCENE_BYTES"):
         raise SceneError(f"{path}: scene file larger than {limit('SCENE_BYTES')} bytes (SINTESIS_MAX_SCENE_BYTES)")
@@ -214,10 +225,16 @@ def read_toml(path: Path) -> dict:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError:
         raise SceneError(f"{path}: not a UTF-8 text file") from None
+    dotted = check_nesting(text, str(path))  # before any parser recurses into it
     try:
-        return tomllib.loads(text)
+        doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SceneError(f"{path}: not valid TOML: {exc}") from None
+    except RecursionError:  # SINTESIS_MAX_NESTING raised past what the parser's stack holds
+        raise SceneError(f"{path}: nested too deeply for the TOML parser (lower SINTESIS_MAX_NESTING)") from None
+    if dotted:  # dotted keys inside inline tables nest deeper than any bracket shows
+        check_document(doc, str(path))
+    return doc
 
 
 MAX_BASE_DEPTH = 8
@@ -283,10 +300,7 @@ def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0, file
         raise SceneError(f"{path}: base: expected the path of another scene file")
     if depth >= MAX_BASE_DEPTH:
         raise SceneError(f"{path}: base: more than {MAX_BASE_DEPTH} levels of base scenes (a cycle?)")
-    folder = path.parent.resolve()
-    base_path = (folder / ref).resolve()
-    if not allow_outside and not base_path.is_relative_to(folder):
-        raise SceneError(f"{path}: base: {ref!r} is outside the scene's folder (use --allow-outside to permit it)")
+    base_path = resolve_reference(path.parent.resolve(), ref, f"{path}: base", allow_outside)
     return merge(read_with_base(base_path, allow_outside, depth + 1, files), raw, replace)
 
 
@@ -330,6 +344,7 @@ def load_scene(path: str | Path, overrides: Iterable[str] | Mapping[str, Any] | 
 def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = False) -> Scene:
     """A :class:`Scene` from an already parsed scene-file table (as ``tomllib`` returns it); ``path`` names it in errors."""
     path = Path(path)
+    check_object_count(raw, path)  # on the parsed document, before anything is validated or built
     try:
         doc = SceneFile.model_validate(raw)
     except ValidationError as exc:
@@ -340,7 +355,23 @@ def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = F
     except SceneError:
         raise
     except SintesisError as exc:
-        raise SceneError(f"{path}: {builder.where}{exc}") from None
+        where = "" if str(exc).startswith(builder.where) else builder.where  # "camera: camera: …" once
+        raise SceneError(f"{path}: {where}{exc}") from None
+
+
+def check_object_count(raw: Mapping, path: Path | str) -> None:
+    """Refuse more than ``SINTESIS_MAX_OBJECTS`` objects (``children`` included), counted without recursion."""
+    most = limit("OBJECTS")
+    stack = [raw.get("objects")] if isinstance(raw, Mapping) else []
+    count = 0
+    while stack:
+        objects = stack.pop()
+        if not isinstance(objects, list):
+            continue
+        count += len(objects)
+        if count > most:
+            raise SceneError(f"{path}: more than {most} objects (SINTESIS_MAX_OBJECTS)")
+        stack.extend(o.get("children") for o in objects if isinstance(o, Mapping))
 
 
 def camera_from(section: CameraSection) -> Camera:
@@ -359,11 +390,9 @@ class _Builder:
         self.count = 0
         self.files: list[Path] = []  # every file the scene reads (meshes, images, GLSL): what a watcher watches
 
-    def resolve(self, ref: str) -> Path:
-        p = (self.base / ref).resolve()
-        if not self.allow_outside and not p.is_relative_to(self.base):
-            raise SceneError(f"{self.path}: {self.where}{ref!r} is outside the scene's folder "
-                             f"(use --allow-outside to permit it)")
+    def resolve(self, ref: str, key: str = "") -> Path:
+        what = f"{self.path}: {self.where}{key}".removesuffix(": ")
+        p = resolve_reference(self.base, ref, what, self.allow_outside)
         self.files.append(p)
         return p
 
@@ -543,7 +572,7 @@ class _Builder:
             bound = []
             for k, t in enumerate(texs):
                 spec = {"file": t} if isinstance(t, str) else t.model_dump()
-                spec["path"] = self.resolve(spec["file"])
+                spec["path"] = self.resolve(spec["file"], "texture")
                 if not spec["path"].is_file():
                     raise SceneError(f"{self.path}: {self.where}texture: no such image file {spec['file']!r}")
                 spec["unit"] = k if spec.get("unit") is None else spec["unit"]
@@ -596,7 +625,7 @@ class _Builder:
             if "primitive" in spec:
                 m = make_primitive(spec.pop("primitive"), **spec)
             elif "file" in spec:
-                m = self.mesh_file(key, spec["file"])
+                m = self.mesh_file(key, spec["file"], "mesh.file")
             elif "patch" in spec:
                 from ..curves import surfaces  # chapter 11
                 m = surfaces.from_spec(spec)
@@ -609,10 +638,11 @@ class _Builder:
         self.meshes[key] = m
         return m
 
-    def mesh_file(self, key: str, ref: str) -> Mesh | None:
+    def mesh_file(self, key: str, ref: str, what: str = "mesh") -> Mesh | None:
         """A mesh file read whole (kept as ``("file", key)``); its mesh when it is one part, else None."""
         from ..geometry.meshfile import warn
-        mf = self.meshes[("file", key)] = load_mesh_file(self.resolve(ref), warn=lambda m: warn(f"{self.path}: {m}"))
+        mf = self.meshes[("file", key)] = load_mesh_file(self.resolve(ref, what),
+                                                         warn=lambda m: warn(f"{self.path}: {m}"))
         from .mesh_file_nodes import confine
         confine(self, mf, ref)  # the file's own companions (.mtl, glTF buffers and images) stay in the folder too
         self.files.extend(mf.files)  # a change to one reloads the scene
@@ -695,7 +725,7 @@ def inline_mesh(spec: Mapping[str, Any]) -> Mesh:
             attrs[name] = spec[k]
     try:
         import numpy as np
-        attrs = {k: np.asarray(v, dtype=np.float32) for k, v in attrs.items()}
+        attrs = {k: np.asarray(v, dtype=np.float64) for k, v in attrs.items()}  # Mesh checks the float32 range
         idx = np.asarray(spec["indices"], dtype=np.int64) if "indices" in spec else None
     except (ValueError, TypeError):
         raise SceneError("mesh: positions/colors/normals/texcoords must be lists of equal-length number lists") from None

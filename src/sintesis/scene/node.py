@@ -19,7 +19,7 @@ import numpy as np
 
 from .. import transforms as T
 from ..errors import MeshError, ParameterError, SceneError
-from ..geometry.mesh import Mesh, as_mesh
+from ..geometry.mesh import FLOAT32_MAX, Mesh, as_mesh
 from .arguments import checked_init
 from .expressions import value
 from .material import Material
@@ -92,7 +92,13 @@ def _args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
 
 def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:  # noqa: C901
     """One transform operation's matrix. Angles in degrees, as in scene files."""
-    a = _args(op, args, env)
+    try:
+        a = _args(op, args, env)
+    except SceneError as exc:  # an expression that fails: name the operation it belongs to
+        raise SceneError(f"transform.{op}: {exc}") from None
+    big = max((abs(x) for x in a), default=0.0)
+    if big > FLOAT32_MAX:  # a matrix holds float32: 1e300 would become inf (with numpy's overflow warning)
+        raise SceneError(f"transform.{op}: {big:g} is beyond the float32 range (±{FLOAT32_MAX:.3g})")
     if op == "translate" and len(a) == 3:
         return T.translate(a)
     if op == "scale" and len(a) in (1, 3):
@@ -124,8 +130,16 @@ def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
 def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.ndarray:
     """The product of an operation list's matrices, left to right, at these parameter values."""
     m = np.eye(4, dtype=np.float64)
-    for op, args in ops:
-        m = m @ op_matrix(op, args, env)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for op, args in ops:
+            m = m @ op_matrix(op, args, env)
+    return checked_float32(m, "transform")
+
+
+def checked_float32(m: np.ndarray, what: str) -> np.ndarray:
+    """A matrix as float32, or a :class:`SceneError` when a product overflowed (scale 1e30 twice)."""
+    if not np.all(np.isfinite(m)) or np.abs(m).max() > FLOAT32_MAX:
+        raise SceneError(f"{what}: the matrix overflows the float32 range (±{FLOAT32_MAX:.3g})")
     return m.astype(np.float32)
 
 
@@ -207,7 +221,12 @@ class Node(Tracked):
 
     def is_visible(self, env: Mapping[str, float]) -> bool:
         """Whether the node (and so its children) is drawn at these parameter values."""
-        return bool(value(self.visible, env)) if isinstance(self.visible, str) else bool(self.visible)
+        if not isinstance(self.visible, str):
+            return bool(self.visible)
+        try:
+            return bool(value(self.visible, env))
+        except SceneError as exc:
+            raise SceneError(f"visible: {exc}") from None
 
     def add(self, *children: "Node") -> "Node":
         """Append children; returns the node (``arm.add(hook)``)."""
