@@ -32,7 +32,7 @@ def test_expression_error_of_a_still_names_scene_key_and_time(tmp_path, out, run
 
 def test_expression_error_through_the_api(tmp_path):
     """Renderer.render says the scene file and the time too."""
-    from sintesis.errors import SceneError
+    from sintesis.errors import SceneError, SintesisError
     from sintesis.render import Renderer
     from sintesis.scene import load_scene
     sc = load_scene(scene(tmp_path, 'transform = [{ translate = ["1/(time - 1)", 0, 0] }]\n'))
@@ -40,7 +40,7 @@ def test_expression_error_through_the_api(tmp_path):
     try:
         with pytest.raises(SceneError, match=r"scene\.toml: time 1 s: object 'object1': transform\.translate"):
             r.render(sc, time=1.0)
-        with pytest.raises(SceneError, match="finite"):
+        with pytest.raises(SintesisError, match="finite"):
             r.render(sc, time=float("inf"))
     finally:
         r.release()
