@@ -42,3 +42,5 @@ def run_cli(tmp_path, capsys):
 
 def pytest_configure(config):
     os.environ.setdefault("SINTESIS_CACHE", str(ROOT / ".cache"))
+    # The image tests check the GLSL passes; tests/gl/test_image_backends.py checks the CPU path against them.
+    os.environ.setdefault("SINTESIS_IMAGE_BACKEND", "gl")

@@ -32,15 +32,16 @@ Functions: :func:`brightness`, :func:`negative`, :func:`grayscale`,
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Iterator, Sequence
 
 import numpy as np
 
-from .errors import ImageError, ParameterError
-from .gl.context import Framebuffer, Texture
+from .errors import ContextError, ImageError, ParameterError
+from .gl.context import Framebuffer, Texture, is_software_renderer
 from .images import to_uint8
-from .passes.image import core
+from .passes.image import core, cpu
 from .passes.image.antialias import Fxaa, draw_lines, draw_triangles, query_samples
 from .passes.image.chain import process, texture_chain
 from .passes.image.color import GREY_WEIGHTS, Blend, Brightness, Difference, Grayscale, Negative
@@ -56,7 +57,7 @@ __all__ = [
     "warp", "morph", "morph_frames", "fxaa", "shader", "UserShader", "chain", "apply_post", "draw_lines",
     "draw_triangles", "query_samples", "read_framebuffer", "save_framebuffer", "PRESETS", "GREY_WEIGHTS",
     "parse_kernel", "as_kernel", "even_note", "separate", "make_pass",
-    "parse_step", "EFFECTS", "load_displacement", "load_pairs", "parse_grid", "ripple", "Pass",
+    "parse_step", "EFFECTS", "BACKENDS", "choose_backend", "default_backend", "load_displacement", "load_pairs", "parse_grid", "ripple", "Pass",
 ]
 
 
@@ -98,7 +99,7 @@ class _Image:
         return out.astype(self.dtype) if out.dtype != self.dtype else out
 
 
-def _run(images: Sequence, passes: Sequence[Pass], tile: int | None = None) -> np.ndarray:
+def _run(images: Sequence, passes: Sequence[Pass], tile: int | None = None, backend: str | None = None) -> np.ndarray:
     if tile is not None and (not isinstance(tile, (int, np.integer)) or tile < 1):
         raise ParameterError(f"tile must be a positive number of pixels, got {tile!r}")
     first = _Image(images[0], "image" if len(images) == 1 else "first image")
@@ -107,39 +108,86 @@ def _run(images: Sequence, passes: Sequence[Pass], tile: int | None = None) -> n
         o = _Image(other, f"image {n}")
         core.check_same_size(first.array, o.array)
         arrays.append(first.like(o))
+    if choose_backend(passes, backend) == "cpu":
+        return first.give_back(cpu.process(arrays, passes))
     return first.give_back(process(arrays, passes, tile))
+
+
+# --------------------------------------------------------------------------- backends
+
+BACKENDS = ("auto", "gl", "cpu")
+BACKEND_VARIABLE = "SINTESIS_IMAGE_BACKEND"
+
+
+def default_backend() -> str:
+    """``$SINTESIS_IMAGE_BACKEND`` (auto, gl or cpu), else ``"auto"``: what ``backend=None`` means."""
+    value = os.environ.get(BACKEND_VARIABLE, "").strip().lower() or "auto"
+    if value not in BACKENDS:
+        raise ParameterError(f"{BACKEND_VARIABLE}={value!r}: expected one of {', '.join(BACKENDS)}")
+    return value
+
+
+def choose_backend(steps: Sequence = (), backend: str | None = None) -> str:
+    """Where effects ``steps`` (passes or chain steps) run: ``"gl"`` or ``"cpu"``.
+
+    ``"gl"``: the GLSL passes. ``"cpu"``: OpenCV (:mod:`sintesis.passes.image.cpu`;
+    an error naming the extra to install when OpenCV is missing, or naming the
+    effect that has no CPU path). ``"auto"`` (the default): the CPU path when
+    the GL renderer is a software rasteriser (llvmpipe, softpipe, swrast,
+    SwiftShader: :func:`sintesis.gl.context.is_software_renderer`), OpenCV is
+    installed and every effect has a CPU path; the GLSL passes otherwise.
+    """
+    chosen = default_backend() if backend is None else backend
+    if chosen not in BACKENDS:
+        raise ParameterError(f"backend {chosen!r}: expected one of {', '.join(BACKENDS)}")
+    if chosen == "gl":
+        return "gl"
+    passes = [make_pass(s) for s in steps]
+    missing = [p for p in passes if not cpu.supports(p)]
+    if chosen == "cpu":
+        cpu.require()
+        if missing:
+            raise ParameterError(f"{missing[0].describe()} has no cpu backend (it runs on GL only): "
+                                 "use backend gl or auto")
+        return "cpu"
+    if missing or not cpu.available():
+        return "gl"
+    try:
+        return "cpu" if is_software_renderer() else "gl"
+    except ContextError:  # no GL at all: OpenCV can still do it
+        return "cpu"
 
 
 # --------------------------------------------------------------------------- effects
 
-def brightness(image, factor: float = 1.6, *, tile: int | None = None) -> np.ndarray:
+def brightness(image, factor: float = 1.6, *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Listing 9.1: colour × ``factor`` (> 1 brighter, < 1 darker)."""
-    return _run([image], [Brightness(factor)], tile)
+    return _run([image], [Brightness(factor)], tile, backend)
 
 
-def negative(image, *, tile: int | None = None) -> np.ndarray:
+def negative(image, *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Section 9.1.2: 1 − colour."""
-    return _run([image], [Negative()], tile)
+    return _run([image], [Negative()], tile, backend)
 
 
-def grayscale(image, weights: str | Sequence[float] = "average", *, tile: int | None = None) -> np.ndarray:
+def grayscale(image, weights: str | Sequence[float] = "average", *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Section 9.1.3: r = g = b = the mean of r, g, b: by default (``"average"``) the book's plain average,
     1/3 each; ``"rec709"`` or three numbers for a weighted mean."""
-    return _run([image], [Grayscale(weights)], tile)
+    return _run([image], [Grayscale(weights)], tile, backend)
 
 
-def blend(a, b, alpha: float = 0.5, *, tile: int | None = None) -> np.ndarray:
+def blend(a, b, alpha: float = 0.5, *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Listing 9.2: a·(1 − alpha) + b·alpha; ``alpha`` in [0, 1], images of the same size."""
-    return _run([a, b], [Blend(alpha)], tile)
+    return _run([a, b], [Blend(alpha)], tile, backend)
 
 
-def difference(a, b, *, tile: int | None = None) -> np.ndarray:
+def difference(a, b, *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Exercise 9.1: |a − b| per colour channel."""
-    return _run([a, b], [Difference()], tile)
+    return _run([a, b], [Difference()], tile, backend)
 
 
 def convolve(image, kernel, *, wrap: str = "clamp", normalize: bool = False, separable: bool | None = None,
-             tile: int | None = None) -> np.ndarray:
+             tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Eq 9.1 with any m×n ``kernel``: a preset (``"blur"``, ``"sharpen"``, ``"edges"``), a string
     ``"0,-1,0;-1,5,-1;0,-1,0"`` or a 2-D array.
 
@@ -149,31 +197,31 @@ def convolve(image, kernel, *, wrap: str = "clamp", normalize: bool = False, sep
     by the sum of the weights. A rank-1 kernel runs as two 1-D passes
     (``separable=None`` decides, True/False forces).
     """
-    return _run([image], [Convolution(kernel, wrap, normalize, separable)], tile)
+    return _run([image], [Convolution(kernel, wrap, normalize, separable)], tile, backend)
 
 
-def flip(image, direction: str = "horizontal", *, tile: int | None = None) -> np.ndarray:
+def flip(image, direction: str = "horizontal", *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Exercise 9.4: ``"horizontal"`` (left–right), ``"vertical"`` (top–bottom) or ``"both"``."""
-    return _run([image], [Flip(direction)], tile)
+    return _run([image], [Flip(direction)], tile, backend)
 
 
-def scale(image, factor: float, *, tile: int | None = None) -> np.ndarray:
+def scale(image, factor: float, *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Section 9.4: scale keeping the aspect ratio to round(factor · size), linear filtering."""
-    return _run([image], [Scale(factor)], tile)
+    return _run([image], [Scale(factor)], tile, backend)
 
 
 def swirl(image, angle: float = 3.0, radius: float = 0.5, center: tuple[float, float] = (0.5, 0.5), *,
-          tile: int | None = None) -> np.ndarray:
+          tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Figure 9.1: inside a circle (``radius`` × the shorter side) turn by angle·(1 − r/R)².
 
     ``center`` is a fraction of (width, height); the source of output pixel p
     is ``c + R(θ)(p − c)`` in image coordinates (x right, y down).
     """
-    return _run([image], [Swirl(angle, radius, center)], tile)
+    return _run([image], [Swirl(angle, radius, center)], tile, backend)
 
 
 def warp(image, displacement="ripple", grid: tuple[int, int] | str | None = None, *,
-         tile: int | None = None) -> np.ndarray:
+         tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Figure 9.5: the image on a grid mesh whose vertices move by ``displacement``.
 
     ``displacement``: (rows + 1, cols + 1, 2) offsets in pixels (x right, y
@@ -183,22 +231,22 @@ def warp(image, displacement="ripple", grid: tuple[int, int] | str | None = None
     """
     if isinstance(displacement, str) and displacement not in ("ripple",):
         displacement, grid = load_displacement(displacement, parse_grid(grid) if grid is not None else None)
-    return _run([image], [Warp(displacement, grid)], tile)
+    return _run([image], [Warp(displacement, grid)], tile, backend)
 
 
 def morph(a, b, t: float = 0.5, grid: tuple[int, int] | str = (16, 16), displacement=None, pairs=None, *,
-          tile: int | None = None) -> np.ndarray:
+          tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Section 9.4: frame ``t`` (0 = a, 1 = b) of the morph from ``a`` to ``b``.
 
     ``pairs`` (N × [xa, ya, xb, yb], pixels) or ``displacement`` (offsets of
     the mesh on b) say where things of ``a`` are in ``b``; with neither the
     morph is a cross-dissolve.
     """
-    return _run([a, b], [Morph(t, grid, displacement, pairs)], tile)
+    return _run([a, b], [Morph(t, grid, displacement, pairs)], tile, backend)
 
 
 def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16), displacement=None,
-                 pairs=None, *, tile: int | None = None) -> Iterator[np.ndarray]:
+                 pairs=None, *, tile: int | None = None, backend: str | None = None) -> Iterator[np.ndarray]:
     """The ``frames`` frames of the morph from ``a`` (first) to ``b`` (last), uploading each image once."""
     try:
         n = int(frames)
@@ -210,6 +258,7 @@ def morph_frames(a, b, frames: int = 30, grid: tuple[int, int] | str = (16, 16),
     second = _Image(b, "second image")
     core.check_same_size(first.array, second.array)
     passes = [Morph(k / (n - 1), grid, displacement, pairs) for k in range(n)]
+    choose_backend(passes[:1], backend)  # GL only: says so for backend="cpu"
     h, w = first.array.shape[:2]
     gl = core.image_gl()
     limit = min(gl.limit, tile) if tile else gl.limit
@@ -236,13 +285,13 @@ def _morph_iter(gl: core.ImageGL, first: _Image, second: _Image, passes: list[Mo
             t.release()
 
 
-def fxaa(image, *, tile: int | None = None) -> np.ndarray:
+def fxaa(image, *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Fast approximate antialiasing (FXAA 3.11 quality) of a finished image."""
-    return _run([image], [Fxaa()], tile)
+    return _run([image], [Fxaa()], tile, backend)
 
 
 def shader(image, fragment, second=None, *, uniforms: dict | None = None, wrap: str = "clamp",
-           filter: str = "nearest", tile: int | None = None, **values) -> np.ndarray:
+           filter: str = "nearest", tile: int | None = None, backend: str | None = None, **values) -> np.ndarray:
     """The reader's own fragment shader over ``image`` (and ``second``), e.g. Listing 9.1::
 
         imaging.shader(img, "book:listing-9.1", alfa=1.6)
@@ -267,7 +316,7 @@ def shader(image, fragment, second=None, *, uniforms: dict | None = None, wrap: 
     images = [image] if second is None else [image, second]
     if p.inputs != len(images):
         raise ParameterError(_inputs_line(p, len(images)))
-    return _run(images, [p], tile)
+    return _run(images, [p], tile, backend)
 
 
 def _inputs_line(p: UserShader, given: int) -> str:
@@ -413,7 +462,7 @@ def _shader_step(text: str, values: list[str]) -> UserShader:
     return UserShader(values[0], uniforms)
 
 
-def chain(image, steps: Sequence, *, tile: int | None = None) -> np.ndarray:
+def chain(image, steps: Sequence, *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
     """Several effects in one go: one upload, passes ping-ponging between two framebuffers, one download.
 
     ``steps`` as in :func:`make_pass`, e.g. ``["grayscale", ("convolve",
@@ -428,7 +477,7 @@ def chain(image, steps: Sequence, *, tile: int | None = None) -> np.ndarray:
     for p in passes:
         if p.inputs != 1:
             raise ParameterError(f"chain step {p.describe()}: needs two images; chains take one")
-    return _run([image], passes, tile)
+    return _run([image], passes, tile, backend)
 
 
 # --------------------------------------------------------------------------- read back (Listing 9.4)

@@ -124,6 +124,18 @@ def is_llvmpipe(ctx: moderngl.Context | None = None) -> bool:
     return "llvmpipe" in (ctx or get_context()).info["GL_RENDERER"]
 
 
+# Renderer strings of GL drivers that rasterise on the CPU: Mesa's llvmpipe, softpipe and swrast,
+# Google's SwiftShader, Microsoft's WARP ("Basic Render Driver"), Apple's software renderer.
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast", "swiftshader", "software rasterizer",
+                      "basic render driver", "apple software renderer")
+
+
+def is_software_renderer(ctx: moderngl.Context | None = None) -> bool:
+    """Whether GL_RENDERER names a software rasteriser (:data:`SOFTWARE_RENDERERS`, any case)."""
+    renderer = (ctx or get_context()).info["GL_RENDERER"].lower()
+    return any(name in renderer for name in SOFTWARE_RENDERERS)
+
+
 _KINDS = ("Buffer", "Texture", "Framebuffer", "Renderbuffer", "VertexArray", "Program", "Shader", "Query", "Sampler")
 
 
