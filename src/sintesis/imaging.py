@@ -18,7 +18,16 @@ top of the image; y in effect parameters runs down the rows.
 
 Any size up to the GL texture limit is processed in one go; larger images
 are cut into tiles (with a halo for convolution). ``tile=N`` forces tiles of
-at most N pixels a side.
+at most N pixels a side (GL only: the CPU path has no size limit).
+
+Backends: every effect takes ``backend="auto" | "gl" | "cpu"`` (see
+:func:`choose_backend`). The GLSL passes are the reference and the default
+on a hardware GPU; on a software rasteriser (llvmpipe, SwiftShader…) ``auto``
+runs brightness, negative, grayscale, blend, difference, convolve, flip and
+chains of them on the CPU with OpenCV (the ``cpu`` extra,
+:mod:`sintesis.passes.image.cpu`), within one level of the GL path and equal
+on the book's presets; scale, swirl, warp, morph, FXAA and readers' shaders
+stay on GL. ``backend=None`` reads ``$SINTESIS_IMAGE_BACKEND`` (default auto).
 
 Functions: :func:`brightness`, :func:`negative`, :func:`grayscale`,
 :func:`blend`, :func:`difference`, :func:`convolve`, :func:`flip`,
@@ -57,7 +66,8 @@ __all__ = [
     "warp", "morph", "morph_frames", "fxaa", "shader", "UserShader", "chain", "apply_post", "draw_lines",
     "draw_triangles", "query_samples", "read_framebuffer", "save_framebuffer", "PRESETS", "GREY_WEIGHTS",
     "parse_kernel", "as_kernel", "even_note", "separate", "make_pass",
-    "parse_step", "EFFECTS", "BACKENDS", "choose_backend", "default_backend", "load_displacement", "load_pairs", "parse_grid", "ripple", "Pass",
+    "parse_step", "EFFECTS", "load_displacement", "load_pairs", "parse_grid", "ripple", "Pass",
+    "BACKENDS", "choose_backend", "default_backend",
 ]
 
 
@@ -99,7 +109,8 @@ class _Image:
         return out.astype(self.dtype) if out.dtype != self.dtype else out
 
 
-def _run(images: Sequence, passes: Sequence[Pass], tile: int | None = None, backend: str | None = None) -> np.ndarray:
+def _run(images: Sequence, passes: Sequence[Pass], tile: int | None = None,
+         backend: str | None = None) -> np.ndarray:
     if tile is not None and (not isinstance(tile, (int, np.integer)) or tile < 1):
         raise ParameterError(f"tile must be a positive number of pixels, got {tile!r}")
     first = _Image(images[0], "image" if len(images) == 1 else "first image")
@@ -170,7 +181,8 @@ def negative(image, *, tile: int | None = None, backend: str | None = None) -> n
     return _run([image], [Negative()], tile, backend)
 
 
-def grayscale(image, weights: str | Sequence[float] = "average", *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
+def grayscale(image, weights: str | Sequence[float] = "average", *, tile: int | None = None,
+              backend: str | None = None) -> np.ndarray:
     """Section 9.1.3: r = g = b = the mean of r, g, b: by default (``"average"``) the book's plain average,
     1/3 each; ``"rec709"`` or three numbers for a weighted mean."""
     return _run([image], [Grayscale(weights)], tile, backend)
@@ -200,7 +212,8 @@ def convolve(image, kernel, *, wrap: str = "clamp", normalize: bool = False, sep
     return _run([image], [Convolution(kernel, wrap, normalize, separable)], tile, backend)
 
 
-def flip(image, direction: str = "horizontal", *, tile: int | None = None, backend: str | None = None) -> np.ndarray:
+def flip(image, direction: str = "horizontal", *, tile: int | None = None,
+         backend: str | None = None) -> np.ndarray:
     """Exercise 9.4: ``"horizontal"`` (left–right), ``"vertical"`` (top–bottom) or ``"both"``."""
     return _run([image], [Flip(direction)], tile, backend)
 

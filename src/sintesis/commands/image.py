@@ -30,11 +30,22 @@ def _io(p, inputs: int = 1) -> None:
     p.add_argument("-o", "--output", required=True, help="output image file (written atomically)")
     p.add_argument("--tile", type=int, default=None, metavar="N",
                    help="process in tiles of at most N pixels a side (default: the GL limit)")
+    _backend(p)
+
+
+BACKEND_HELP = ("where the effect runs: gl (the GLSL passes), cpu (OpenCV, the cpu extra) or auto (default: cpu "
+                "when GL is a software rasteriser such as llvmpipe and the effect has a CPU path, else gl)")
+
+
+def _backend(p) -> None:
+    p.add_argument("--backend", choices=["auto", "gl", "cpu"], default=None, help=BACKEND_HELP)
 
 
 def add_parser(sub) -> None:
     p = sub.add_parser("image", help="image processing on the GPU: effects, convolution, warps, morphs (chapter 9)",
-                       description="Image processing on the GPU with fragment shaders (chapter 9).")
+                       description="Image processing on the GPU with fragment shaders (chapter 9). Where GL is a "
+                                   "software rasteriser (llvmpipe) the per-pixel effects, convolution and flips "
+                                   "run on the CPU with OpenCV instead, with the same pixels (--backend).")
     effects = p.add_subparsers(dest="effect", metavar="EFFECT", parser_class=type(p))
     p.set_defaults(func=run, effect=None)
 
@@ -99,6 +110,7 @@ def add_parser(sub) -> None:
     m.add_argument("--pairs", metavar="FILE", help="point pairs, one 'xa ya xb yb' (pixels) per line")
     m.add_argument("--displace", metavar="FILE", help="offsets of the mesh on B, as for warp")
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+    _backend(e)
     e = effects.add_parser("fxaa", help="fast approximate antialiasing of a finished image (section 9.3)")
     _io(e)
     e = effects.add_parser("shader", help="run your own fragment shader over one or two images (Listings 9.1–9.3)",
@@ -123,6 +135,7 @@ def add_parser(sub) -> None:
     e.add_argument("--filter", choices=["nearest", "linear"], default="nearest",
                    help="how the images are sampled between texel centres (default nearest)")
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+    _backend(e)
 
     e = effects.add_parser("chain", help="several effects in one go: one upload, ping-pong passes, one download",
                            description="Steps are NAME[:VALUE[:VALUE…]] (values may be key=value): "
@@ -134,6 +147,7 @@ def add_parser(sub) -> None:
     e.add_argument("-o", "--output", required=True, help="output image file")
     e.add_argument("steps", nargs="+", metavar="STEP", help="effects in order")
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+    _backend(e)
 
 
 def _center(text: str) -> tuple[float, float]:
@@ -163,7 +177,8 @@ def run(args) -> int:
         displacement = imaging.load_displacement(args.displace, imaging.parse_grid(args.grid))[0] \
             if args.displace else None
         pairs = imaging.load_pairs(args.pairs) if args.pairs else None
-        frames = imaging.morph_frames(a, b, args.frames, args.grid, displacement, pairs, tile=tile)
+        frames = imaging.morph_frames(a, b, args.frames, args.grid, displacement, pairs, tile=tile,
+                                      backend=args.backend)
         write_frames(args.output, frames, args.fps)
         return 0
 
@@ -173,40 +188,41 @@ def run(args) -> int:
 
     if effect in ("blend", "difference"):
         a, b = read_image(args.input_a), read_image(args.input_b)
-        out = imaging.blend(a, b, args.alpha, tile=tile) if effect == "blend" else imaging.difference(a, b, tile=tile)
+        kw = {"tile": tile, "backend": args.backend}
+        out = imaging.blend(a, b, args.alpha, **kw) if effect == "blend" else imaging.difference(a, b, **kw)
         write_image(args.output, out)
         return 0
 
     img = read_image(args.input)
     if effect == "brightness":
-        out = imaging.brightness(img, args.factor, tile=tile)
+        out = imaging.brightness(img, args.factor, tile=tile, backend=args.backend)
     elif effect == "negative":
-        out = imaging.negative(img, tile=tile)
+        out = imaging.negative(img, tile=tile, backend=args.backend)
     elif effect == "grayscale":
-        out = imaging.grayscale(img, args.weights, tile=tile)
+        out = imaging.grayscale(img, args.weights, tile=tile, backend=args.backend)
     elif effect == "convolve":
         kernel = imaging.as_kernel(args.preset or args.kernel, args.normalize)
         note = imaging.even_note(kernel)
         if note:
             print(f"sintesis image convolve: {note}", file=sys.stderr)
-        out = imaging.convolve(img, kernel, wrap=args.wrap, tile=tile)
+        out = imaging.convolve(img, kernel, wrap=args.wrap, tile=tile, backend=args.backend)
     elif effect == "flip":
-        out = imaging.flip(img, "horizontal" if args.horizontal else "vertical", tile=tile)
+        out = imaging.flip(img, "horizontal" if args.horizontal else "vertical", tile=tile, backend=args.backend)
     elif effect == "scale":
-        out = imaging.scale(img, args.factor, tile=tile)
+        out = imaging.scale(img, args.factor, tile=tile, backend=args.backend)
     elif effect == "swirl":
-        out = imaging.swirl(img, args.angle, args.radius, _center(args.center), tile=tile)
+        out = imaging.swirl(img, args.angle, args.radius, _center(args.center), tile=tile, backend=args.backend)
     elif effect == "warp":
         grid = imaging.parse_grid(args.grid) if args.grid else None
         if args.displace:
             displacement, grid = imaging.load_displacement(args.displace, grid)
         else:
             displacement = args.function or "ripple"
-        out = imaging.warp(img, displacement, grid, tile=tile)
+        out = imaging.warp(img, displacement, grid, tile=tile, backend=args.backend)
     elif effect == "fxaa":
-        out = imaging.fxaa(img, tile=tile)
+        out = imaging.fxaa(img, tile=tile, backend=args.backend)
     elif effect == "chain":
-        out = imaging.chain(img, args.steps, tile=tile)
+        out = imaging.chain(img, args.steps, tile=tile, backend=args.backend)
     else:  # pragma: no cover - argparse only offers the effects above
         raise ParameterError(f"unknown effect {effect!r}")
     write_image(args.output, out)
@@ -228,7 +244,7 @@ def run_shader(args, tile: int | None) -> None:
     if p.inputs == 1 and given == 2:
         raise ParameterError(f"{p.label} reads one image (it declares no imagenB or image_b): drop INPUT2")
     images = [read_image(args.input)] + ([read_image(args.input2)] if given == 2 else [])
-    out = imaging.shader(images[0], p, *images[1:], tile=tile)
+    out = imaging.shader(images[0], p, *images[1:], tile=tile, backend=args.backend)
     write_image(args.output, out)
 
 
