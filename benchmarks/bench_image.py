@@ -1,22 +1,27 @@
-"""Image processing (chapter 9): sintesis on the GPU against scipy.ndimage and OpenCV, in one run.
+"""Image processing (chapter 9): sintesis's two backends against scipy.ndimage and OpenCV, in one run.
 
-On a 4096×4096 RGBA uint8 image, upload and download included for sintesis:
+On 2048×2048 and 4096×4096 RGBA uint8 images (opaque), upload and download
+included for sintesis's GL backend:
 
-- convolution with a 5×5 and a 15×15 Gaussian (rank 1): sintesis as it
-  chooses (two 1-D passes), sintesis forced to one m×n pass,
+- convolution with a 5×5 and a 15×15 Gaussian (rank 1): sintesis on GL as it
+  chooses (two 1-D passes) and forced to one m×n pass, sintesis's CPU backend
+  (``backend="cpu"``: OpenCV under the GLSL passes' rules),
   ``scipy.ndimage.correlate`` (one 2-D pass), scipy's two ``correlate1d``,
   ``cv2.filter2D`` and ``cv2.sepFilter2D``;
-- a 5×5 kernel of rank > 1 (no separable path for anyone);
+- a random 7×5 kernel (rank > 1: no separable path for anyone);
 - a three-effect chain, greyscale → edges (Table 9.1) → brightness 1.6:
-  ``sintesis.imaging.chain`` (one upload, ping-pong, one download) against
-  the same three steps in numpy + scipy and in OpenCV.
+  ``sintesis.imaging.chain`` on GL (one upload, ping-pong, one download) and
+  on the CPU, against the same three steps in numpy + scipy and in OpenCV.
 
 Every contender runs at least twice and keeps its best wall time; the ratio is
-the contender's time over sintesis's (> 1: sintesis is faster). The CPU
+the contender's time over sintesis GL's (> 1: sintesis GL is faster). The CPU
 column is the process's CPU time in that run, all threads counted: llvmpipe
-and OpenCV use every core, scipy one. Results are
-checked against scipy before timing. Run: ``.venv/bin/python benchmarks/bench_image.py``
-(``--size 1024`` for a quick run).
+and OpenCV use every core, scipy one. The closing table gives, per task and
+size, OpenCV's best time over the CPU backend's (the goal: at least 0.8) and
+which backend ``auto`` picks here. The raw OpenCV calls filter the opacity
+too (sintesis keeps it), so they do a little less work. Results are checked
+against scipy before timing. Run: ``.venv/bin/python benchmarks/bench_image.py``
+(``--size 1024`` for a quick run; ``--size 2048 4096`` is the default).
 """
 
 from __future__ import annotations
@@ -26,10 +31,11 @@ import time
 
 import numpy as np
 
-SIZE = 4096
+SIZES = (2048, 4096)
 
 
 REPEAT = 3
+CPU = "sintesis cpu (OpenCV inside)"
 
 
 def best_of(fn, repeat: int | None = None) -> tuple[float, float]:
@@ -70,14 +76,17 @@ def bench_convolution(img: np.ndarray, n: int) -> list[tuple[str, str, float]]:
     k3 = k[:, :, None]
     small = img[:256, :256]
     ref = np.clip(np.round(ndi.correlate(small.astype(np.float64), k3, mode="nearest")), 0, 255)
-    _check(imaging.convolve(small, k), ref, f"{n}x{n} separable")
-    _check(imaging.convolve(small, k, separable=False), ref, f"{n}x{n} general")
+    _check(imaging.convolve(small, k, backend="gl"), ref, f"{n}x{n} separable")
+    _check(imaging.convolve(small, k, separable=False, backend="gl"), ref, f"{n}x{n} general")
+    _check(imaging.convolve(small, k, backend="cpu"), ref, f"{n}x{n} cpu")
     task = f"convolve {n}×{n} Gaussian"
     kf = k.astype(np.float32)
     gf = g.astype(np.float32)
     return [
-        (task, "sintesis (two 1-D passes)", best_of(lambda: imaging.convolve(img, k))),
-        (task, "sintesis (one m×n pass)", best_of(lambda: imaging.convolve(img, k, separable=False))),
+        (task, "sintesis gl (two 1-D passes)", best_of(lambda: imaging.convolve(img, k, backend="gl"))),
+        (task, "sintesis gl (one m×n pass)", best_of(lambda: imaging.convolve(img, k, separable=False,
+                                                                              backend="gl"))),
+        (task, CPU, best_of(lambda: imaging.convolve(img, k, backend="cpu"))),
         (task, "scipy.ndimage.correlate", best_of(lambda: ndi.correlate(img, k3, mode="nearest"))),
         (task, "scipy correlate1d ×2", best_of(lambda: ndi.correlate1d(ndi.correlate1d(img, g, axis=1, mode="nearest"),
                                                                        g, axis=0, mode="nearest"))),
@@ -91,15 +100,16 @@ def bench_general(img: np.ndarray) -> list[tuple[str, str, float]]:
     import scipy.ndimage as ndi
     from sintesis import imaging
 
-    k = np.random.default_rng(0).random((5, 5))
+    k = np.random.default_rng(0).random((7, 5))
     k /= k.sum()
     small = img[:256, :256]
-    _check(imaging.convolve(small, k),
-           np.clip(np.round(ndi.correlate(small.astype(np.float64), k[:, :, None], mode="nearest")), 0, 255),
-           "5x5 rank 5")
-    task = "convolve 5×5 rank 5"
+    ref = np.clip(np.round(ndi.correlate(small.astype(np.float64), k[:, :, None], mode="nearest")), 0, 255)
+    _check(imaging.convolve(small, k, backend="gl"), ref, "7x5 random")
+    _check(imaging.convolve(small, k, backend="cpu"), ref, "7x5 random cpu")
+    task = "convolve 7×5 random"
     return [
-        (task, "sintesis", best_of(lambda: imaging.convolve(img, k))),
+        (task, "sintesis gl", best_of(lambda: imaging.convolve(img, k, backend="gl"))),
+        (task, CPU, best_of(lambda: imaging.convolve(img, k, backend="cpu"))),
         (task, "scipy.ndimage.correlate", best_of(lambda: ndi.correlate(img, k[:, :, None], mode="nearest"))),
         (task, "cv2.filter2D", best_of(lambda: cv2.filter2D(img, -1, k.astype(np.float32),
                                                               borderType=cv2.BORDER_REPLICATE))),
@@ -134,39 +144,70 @@ def bench_chain(img: np.ndarray) -> list[tuple[str, str, float]]:
 
     steps = ["grayscale", ("convolve", "edges"), ("brightness", 1.6)]
     small = img[:256, :256]
-    _check(imaging.chain(small, steps), numpy_scipy(small), "chain")
+    _check(imaging.chain(small, steps, backend="gl"), numpy_scipy(small), "chain")
+    _check(imaging.chain(small, steps, backend="cpu"), numpy_scipy(small), "chain cpu")
     task = "chain grey→edges→×1.6"
     return [
-        (task, "sintesis chain", best_of(lambda: imaging.chain(img, steps))),
+        (task, "sintesis gl chain", best_of(lambda: imaging.chain(img, steps, backend="gl"))),
+        (task, CPU, best_of(lambda: imaging.chain(img, steps, backend="cpu"))),
         (task, "numpy + scipy.ndimage", best_of(lambda: numpy_scipy(img))),
         (task, "OpenCV", best_of(lambda: opencv(img))),
     ]
 
 
 def table(rows: list[tuple[str, str, tuple[float, float]]]) -> str:
-    lines = [f"{'task':<28} {'contender':<28} {'wall (s)':>9} {'÷ sintesis':>11} {'cpu (s)':>8}"]
+    lines = [f"{'task':<28} {'contender':<30} {'wall (s)':>9} {'÷ sintesis gl':>14} {'cpu (s)':>8}"]
     base: dict[str, float] = {}
     for task, who, (t, c) in rows:
-        base.setdefault(task, t)  # the first row of each task is sintesis's own choice
-        lines.append(f"{task:<28} {who:<28} {t:>9.3f} {t / base[task]:>11.2f} {c:>8.3f}")
+        base.setdefault(task, t)  # the first row of each task is sintesis GL's own choice
+        lines.append(f"{task:<28} {who:<30} {t:>9.3f} {t / base[task]:>14.2f} {c:>8.3f}")
+    return "\n".join(lines)
+
+
+GOAL = 0.8  # the CPU backend at least 0.8× OpenCV's speed
+
+
+def summary(results: dict[int, list[tuple[str, str, tuple[float, float]]]], auto: str) -> str:
+    """Per task and size: GL, CPU backend, best OpenCV and scipy calls, OpenCV's time over the CPU backend's."""
+    lines = [f"{'task':<28} {'size':>5} {'gl (s)':>8} {'cpu (s)':>8} {'OpenCV (s)':>10} {'scipy (s)':>9} "
+             f"{'OpenCV ÷ cpu':>13} {'gl ÷ cpu':>9}  goal ≥ {GOAL}"]
+    for size, rows in results.items():
+        for task in dict.fromkeys(r[0] for r in rows):
+            mine = [r for r in rows if r[0] == task]
+            gl = min(t for _, who, (t, _) in mine if who.startswith("sintesis gl"))
+            cpu = next(t for _, who, (t, _) in mine if who == CPU)
+            cv = min(t for _, who, (t, _) in mine if who.startswith("cv2") or who == "OpenCV")
+            sp = min(t for _, who, (t, _) in mine if "scipy" in who)
+            lines.append(f"{task:<28} {size:>5} {gl:>8.3f} {cpu:>8.3f} {cv:>10.3f} {sp:>9.3f} {cv / cpu:>13.2f} "
+                         f"{gl / cpu:>9.2f}  {'met' if cv / cpu >= GOAL else 'not met'}")
+    lines.append(f"backend='auto' here: {auto}")
     return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> str:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--size", type=int, default=SIZE, help=f"image side in pixels (default {SIZE})")
+    parser.add_argument("--size", type=int, nargs="+", default=list(SIZES),
+                        help=f"image sides in pixels (default {' '.join(map(str, SIZES))})")
     parser.add_argument("--repeat", type=int, default=3, help="runs per contender, best kept (default 3)")
     args = parser.parse_args(argv if argv is not None else [])
     global REPEAT
     REPEAT = max(2, args.repeat)
+    import os
+
+    from sintesis import imaging
     from sintesis.gl.context import get_context, info
     i = info(get_context())
-    img = np.random.default_rng(1).integers(0, 256, (args.size, args.size, 4), dtype=np.uint8)
-    img[..., 3] = 255
-    rows = bench_convolution(img, 5) + bench_convolution(img, 15) + bench_general(img) + bench_chain(img)
-    import os
-    text = (f"image processing, {args.size}×{args.size} RGBA uint8, GL: {i['renderer']}, {os.cpu_count()} CPUs; "
-            f"best wall time of {REPEAT} runs; sintesis includes upload and download\n" + table(rows))
+    results = {}
+    texts = []
+    for size in args.size:
+        img = np.random.default_rng(1).integers(0, 256, (size, size, 4), dtype=np.uint8)
+        img[..., 3] = 255
+        rows = bench_convolution(img, 5) + bench_convolution(img, 15) + bench_general(img) + bench_chain(img)
+        results[size] = rows
+        texts.append(f"image processing, {size}×{size} RGBA uint8, GL: {i['renderer']}, {os.cpu_count()} CPUs; "
+                     f"best wall time of {REPEAT} runs; sintesis gl includes upload and download\n" + table(rows))
+    auto = imaging.choose_backend(["grayscale", "convolve:edges", "brightness:1.6"], "auto")
+    text = "\n\n".join(texts) + "\n\n" + summary(results, auto)
     print(text)
     return text
 

@@ -62,6 +62,11 @@ EFFECTS = {
     "flip both": lambda *im, **kw: imaging.flip(*im, "both", **kw),
     "chain": lambda *im, **kw: imaging.chain(*im, ["negative", ("convolve", "blur", "mirror"), "grayscale",
                                                    ("brightness", 1.3), ("flip", "vertical")], **kw),
+    # after greyscale the CPU path works on one channel: every effect that follows, and the way back to four
+    "grey chain": lambda *im, **kw: imaging.chain(*im, ["grayscale", ("grayscale", (0.5, 0.3, 0.4)), "negative",
+                                                        ("convolve", "sharpen", "repeat"), ("brightness", 0.8),
+                                                        ("convolve", np.ones((2, 3)) / 6, "mirror")], **kw),
+    "grey then flip": lambda *im, **kw: imaging.chain(*im, ["grayscale", ("convolve", "edges"), ("flip", "both")], **kw),
 }
 
 

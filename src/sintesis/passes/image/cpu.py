@@ -119,6 +119,33 @@ def _alpha_is_max(a: np.ndarray) -> bool:
     return bool(np.all(a[..., 3] == 255))
 
 
+class _Grey:
+    """A uint8 image whose r, g and b are equal (after greyscale): one (H, W) channel, and the (H, W, 4)
+    image whose alpha is its alpha. Per-pixel effects and convolution work on the one channel."""
+
+    __slots__ = ("g", "alpha_of", "opaque")
+
+    def __init__(self, g: np.ndarray, alpha_of: np.ndarray, opaque: bool | None):
+        self.g, self.alpha_of, self.opaque = g, alpha_of, opaque
+
+    def rgba(self) -> _Rgba:
+        cv2 = require()
+        out = cv2.cvtColor(self.g, cv2.COLOR_GRAY2RGBA)  # alpha 255
+        if not _Rgba(self.alpha_of, self.opaque).is_opaque():
+            _keep_alpha(out, self.alpha_of)
+        return _Rgba(out, self.opaque)
+
+    def read(self, components: int) -> np.ndarray:
+        cv2 = require()
+        if components == 1:
+            return self.g[:, :, None]
+        if components == 3:
+            return cv2.cvtColor(self.g, cv2.COLOR_GRAY2RGB)
+        if components == 2:
+            return np.ascontiguousarray(np.stack([self.g, self.alpha_of[..., 3]], axis=-1))
+        return self.rgba().a
+
+
 def to_rgba(image: np.ndarray) -> _Rgba:
     """(H, W, C) → the (H, W, 4) image the shaders read (``core.SWIZZLE``)."""
     cv2 = require()
@@ -174,11 +201,17 @@ def _negative(p: Negative, im: _Rgba) -> _Rgba:
     return _Rgba(cv2.transform(im.a, m), im.opaque)
 
 
-def _grayscale(p: Grayscale, im: _Rgba) -> _Rgba:
-    cv2 = require()
+def _weights_matrix(p: Grayscale, rows: int) -> np.ndarray:
     w = [float(x) for x in p._w]
     m = np.array([[*w, 0.0], [*w, 0.0], [*w, 0.0], [0.0, 0.0, 0.0, 1.0]], np.float32)
-    return _Rgba(cv2.transform(im.a, m), im.opaque)
+    return m[:rows]
+
+
+def _grayscale(p: Grayscale, im: _Rgba):
+    cv2 = require()
+    if im.a.dtype == np.uint8:  # r = g = b from here on: one channel until something needs four
+        return _Grey(cv2.transform(im.a, _weights_matrix(p, 1)).reshape(im.a.shape[:2]), im.a, im.opaque)
+    return _Rgba(cv2.transform(im.a, _weights_matrix(p, 4)), im.opaque)
 
 
 def _blend(p: Blend, a: _Rgba, b: _Rgba) -> _Rgba:
@@ -199,9 +232,9 @@ def _flip(p: Flip, im: _Rgba) -> _Rgba:
     return _Rgba(require().flip(im.a, code), im.opaque)
 
 
-def _convolve(p: Convolution, im: _Rgba) -> _Rgba:
+def _filter(p: Convolution, src: np.ndarray) -> np.ndarray:
+    """Eq 9.1 on every channel of ``src`` (H, W[, C]), GL's border and centre, rounded once."""
     cv2 = require()
-    src = im.a
     h, w = src.shape[:2]
     k = p.kernel
     rows, cols = k.shape
@@ -225,13 +258,44 @@ def _convolve(p: Convolution, im: _Rgba) -> _Rgba:
         out = cv2.filter2D(work, -1, k.astype(np.float32), anchor=anchor, borderType=border)
     if padded:
         out = np.ascontiguousarray(out[pad[0]:pad[0] + h, pad[2]:pad[2] + w])
-    if not (im.a.dtype == np.uint8 and abs(float(k.sum()) - 1.0) < ALPHA_SUM_TOL and im.is_opaque()):
-        _keep_alpha(out, src)
+    return out.reshape(src.shape)
+
+
+def _convolve(p: Convolution, im: _Rgba) -> _Rgba:
+    out = _filter(p, im.a)
+    # The opacity is the centre pixel's: a kernel summing to 1 leaves an opacity of 255 at 255.
+    if not (im.a.dtype == np.uint8 and abs(float(p.kernel.sum()) - 1.0) < ALPHA_SUM_TOL and im.is_opaque()):
+        _keep_alpha(out, im.a)
     return _Rgba(out, im.opaque)
+
+
+def _grey_table(p: Pass) -> np.ndarray:
+    """(256,) uint8: what a per-pixel effect stores for each grey level (r = g = b)."""
+    v = np.arange(256, dtype=np.float32) / np.float32(255.0)
+    if isinstance(p, Grayscale):
+        w = np.asarray(p._w, np.float32)
+        c = v * w[0] + v * w[1] + v * w[2]
+    elif isinstance(p, Brightness):
+        c = v * np.float32(p.factor)
+    else:
+        c = np.float32(1.0) - v
+    return np.rint(np.clip(c, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
+
+
+def _grey_point(p: Pass, im: _Grey) -> _Grey:
+    cv2 = require()
+    if isinstance(p, Negative):
+        return _Grey(cv2.bitwise_not(im.g), im.alpha_of, im.opaque)
+    return _Grey(cv2.LUT(im.g, _grey_table(p)).reshape(im.g.shape), im.alpha_of, im.opaque)
+
+
+def _grey_convolve(p: Convolution, im: _Grey) -> _Grey:
+    return _Grey(_filter(p, im.g), im.alpha_of, im.opaque)  # the opacity is the centre's: unchanged
 
 
 ONE_INPUT = {Brightness: _brightness, Negative: _negative, Grayscale: _grayscale, Flip: _flip,
              Convolution: _convolve}
+ON_GREY = {Brightness: _grey_point, Negative: _grey_point, Grayscale: _grey_point, Convolution: _grey_convolve}
 TWO_INPUTS = {Blend: _blend, Difference: _difference}
 
 
@@ -247,8 +311,14 @@ def process(images: Sequence[np.ndarray], passes: Sequence[Pass]) -> np.ndarray:
     for p in passes:
         if len(current) < p.inputs:
             raise ParameterError(f"effect {p.describe()} needs {p.inputs} images")
+        kind = type(p)
+        if isinstance(current[0], _Grey) and kind in ON_GREY:
+            current = [ON_GREY[kind](p, current[0])]
+            continue
+        current = [c.rgba() if isinstance(c, _Grey) else c for c in current]
         if p.inputs == 2:
-            current = [TWO_INPUTS[type(p)](p, current[0], current[1])]
+            current = [TWO_INPUTS[kind](p, current[0], current[1])]
         else:
-            current = [ONE_INPUT[type(p)](p, current[0])]
-    return read(current[0].a, components)
+            current = [ONE_INPUT[kind](p, current[0])]
+    last = current[0]
+    return last.read(components) if isinstance(last, _Grey) else read(last.a, components)
