@@ -110,12 +110,10 @@ class _Rgba:
 
 
 def _alpha_is_max(a: np.ndarray) -> bool:
-    """All alpha bytes 255, read as one int32 per pixel (alpha is the high byte on little-endian machines)."""
-    cv2 = _cv2()
+    """All alpha bytes 255: each pixel read as one little-endian uint32 has alpha as its high byte, so
+    the smallest word is at least 0xFF000000 (one pass of ``min``, a third of a channel copy's time)."""
     if np.little_endian and a.flags.c_contiguous:
-        words = a.view(np.int32).reshape(a.shape[0], a.shape[1])
-        lo, hi, _, _ = cv2.minMaxLoc(words)
-        return hi < 0 and lo >= -(1 << 24)  # high byte 0xFF: the word lies in [-2^24, -1]
+        return int(a.view(np.uint32).min()) >= 0xFF000000
     return bool(np.all(a[..., 3] == 255))
 
 
