@@ -310,8 +310,9 @@ def main(argv: list[str] | None = None) -> int:
         if "W7" in only:
             sections += module_section("W7: image processing", "bench_image",
                                        ["--size", "256"] if args.quick else [],
-                                       "convolution 5×5, 15×15 and a 3-effect chain, "
-                                       + ("256×256 (quick)" if args.quick else "4096×4096 RGBA"))
+                                       "convolution 5×5, 15×15, a random 7×5 and a 3-effect chain, GL and cpu "
+                                       "backends, scipy and OpenCV, "
+                                       + ("256×256 (quick)" if args.quick else "2048² and 4096² RGBA"))
         if not args.no_profile and not args.quick and "W2" in only:
             sections += profile_section(data, args.out, frames=10)
     gl = next((r for r in results if r.get("contender") == "floor" and "gl_renderer" in r), {})

@@ -33,8 +33,9 @@ def _io(p, inputs: int = 1) -> None:
     _backend(p)
 
 
-BACKEND_HELP = ("where the effect runs: gl (the GLSL passes), cpu (OpenCV, the cpu extra) or auto (default: cpu "
-                "when GL is a software rasteriser such as llvmpipe and the effect has a CPU path, else gl)")
+BACKEND_HELP = ("where the effect runs: gl (the GLSL passes), cpu (OpenCV, the cpu extra) or auto (cpu when GL is "
+                "a software rasteriser such as llvmpipe and the effect has a CPU path, else gl); default "
+                "$SINTESIS_IMAGE_BACKEND, else auto")
 
 
 def _backend(p) -> None:
