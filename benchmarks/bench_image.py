@@ -168,18 +168,19 @@ GOAL = 0.8  # the CPU backend at least 0.8× OpenCV's speed
 
 
 def summary(results: dict[int, list[tuple[str, str, tuple[float, float]]]], auto: str) -> str:
-    """Per task and size: GL, CPU backend, best OpenCV and scipy calls, OpenCV's time over the CPU backend's."""
+    """Per task and size: GL, the CPU backend, the best OpenCV and scipy calls (wall), and OpenCV's time over
+    the CPU backend's, in wall time and in process CPU time (steadier when other work shares the cores)."""
     lines = [f"{'task':<28} {'size':>5} {'gl (s)':>8} {'cpu (s)':>8} {'OpenCV (s)':>10} {'scipy (s)':>9} "
-             f"{'OpenCV ÷ cpu':>13} {'gl ÷ cpu':>9}  goal ≥ {GOAL}"]
+             f"{'OpenCV ÷ cpu':>13} {'(cpu time)':>10} {'gl ÷ cpu':>9}  goal: ≥ {GOAL}"]
     for size, rows in results.items():
         for task in dict.fromkeys(r[0] for r in rows):
             mine = [r for r in rows if r[0] == task]
             gl = min(t for _, who, (t, _) in mine if who.startswith("sintesis gl"))
-            cpu = next(t for _, who, (t, _) in mine if who == CPU)
-            cv = min(t for _, who, (t, _) in mine if who.startswith("cv2") or who == "OpenCV")
+            cpu, cpu_c = next(tc for _, who, tc in mine if who == CPU)
+            cv, cv_c = min(tc for _, who, tc in mine if who.startswith("cv2") or who == "OpenCV")
             sp = min(t for _, who, (t, _) in mine if "scipy" in who)
             lines.append(f"{task:<28} {size:>5} {gl:>8.3f} {cpu:>8.3f} {cv:>10.3f} {sp:>9.3f} {cv / cpu:>13.2f} "
-                         f"{gl / cpu:>9.2f}  {'met' if cv / cpu >= GOAL else 'not met'}")
+                         f"{cv_c / cpu_c:>10.2f} {gl / cpu:>9.2f}  {'met' if cv / cpu >= GOAL else 'not met'}")
     lines.append(f"backend='auto' here: {auto}")
     return "\n".join(lines)
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import threading
+import weakref
 
 import moderngl
 
@@ -130,10 +131,21 @@ SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast", "swiftshader", "software
                       "basic render driver", "apple software renderer")
 
 
+_software: "weakref.WeakKeyDictionary[moderngl.Context, bool]" = weakref.WeakKeyDictionary()
+
+
 def is_software_renderer(ctx: moderngl.Context | None = None) -> bool:
-    """Whether GL_RENDERER names a software rasteriser (:data:`SOFTWARE_RENDERERS`, any case)."""
-    renderer = (ctx or get_context()).info["GL_RENDERER"].lower()
-    return any(name in renderer for name in SOFTWARE_RENDERERS)
+    """Whether GL_RENDERER names a software rasteriser (:data:`SOFTWARE_RENDERERS`, any case).
+
+    Asked once per context (``ctx.info`` queries every limit anew)."""
+    ctx = ctx or get_context()
+    if isinstance(ctx, moderngl.Context) and ctx in _software:
+        return _software[ctx]
+    renderer = ctx.info["GL_RENDERER"].lower()
+    answer = any(name in renderer for name in SOFTWARE_RENDERERS)
+    if isinstance(ctx, moderngl.Context):
+        _software[ctx] = answer
+    return answer
 
 
 _KINDS = ("Buffer", "Texture", "Framebuffer", "Renderbuffer", "VertexArray", "Program", "Shader", "Query", "Sampler")

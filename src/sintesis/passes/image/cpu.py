@@ -230,6 +230,19 @@ def _flip(p: Flip, im: _Rgba) -> _Rgba:
     return _Rgba(require().flip(im.a, code), im.opaque)
 
 
+def _parts(p: Convolution) -> tuple[np.ndarray, np.ndarray] | None:
+    """(column, row) float32 vectors for ``cv2.sepFilter2D`` when the kernel has rank 1 (and the pass does not
+    forbid it), else None; worked out once per pass."""
+    if p.separable is False:
+        return None
+    cached = p.__dict__.get("_cpu_parts", False)
+    if cached is False:
+        parts = p._parts if p._parts is not None else separate(p.kernel)
+        cached = None if parts is None else (parts[0].astype(np.float32), parts[1].astype(np.float32))
+        p.__dict__["_cpu_parts"] = cached
+    return cached
+
+
 def _filter(p: Convolution, src: np.ndarray) -> np.ndarray:
     """Eq 9.1 on every channel of ``src`` (H, W[, C]), GL's border and centre, rounded once."""
     cv2 = require()
@@ -237,7 +250,7 @@ def _filter(p: Convolution, src: np.ndarray) -> np.ndarray:
     k = p.kernel
     rows, cols = k.shape
     cy, cx = centre(k.shape)
-    parts = separate(k) if p.separable is not False else None
+    parts = _parts(p)
     pad = (cy, rows - 1 - cy, cx, cols - 1 - cx)  # top, bottom, left, right
     padded = p.wrap not in BORDERS or max(pad[0], pad[1]) >= h or max(pad[2], pad[3]) >= w
     if padded:  # what GL's wrap mode reads beyond the border, as real pixels
@@ -250,8 +263,7 @@ def _filter(p: Convolution, src: np.ndarray) -> np.ndarray:
     anchor = (cx, cy)
     if parts is not None:
         col, row = parts
-        out = cv2.sepFilter2D(work, -1, row.astype(np.float32), col.astype(np.float32), anchor=anchor,
-                              borderType=border)
+        out = cv2.sepFilter2D(work, -1, row, col, anchor=anchor, borderType=border)
     else:
         out = cv2.filter2D(work, -1, k.astype(np.float32), anchor=anchor, borderType=border)
     if padded:
