@@ -27,12 +27,15 @@ How each effect matches its shader (``shaders/image/``):
   once at the end (the GL separable path rounds its 8-bit intermediate too,
   so the two agree within one level; on the book's presets they are equal).
   The opacity is the centre pixel's;
-- brightness and negative on uint8 are a 256-entry table per channel holding
-  what the shader computes in float32 and stores (``cv2.LUT``); greyscale is
-  ``cv2.transform`` with the weights; blend ``cv2.addWeighted`` (all four
-  channels, as Listing 9.2 mixes them); difference ``cv2.absdiff`` with the
-  larger opacity; flips ``cv2.flip`` (texel centres map onto texel centres:
-  exact).
+- brightness on uint8 is a 256-entry table holding what the shader computes
+  in float32 and stores (``cv2.LUT``, :func:`levels`); negative is 255 − v
+  (a byte xor); greyscale is ``cv2.transform`` with the weights; blend
+  ``cv2.addWeighted`` (all four channels, as Listing 9.2 mixes them);
+  difference ``cv2.absdiff`` with the larger opacity; flips ``cv2.flip``
+  (texel centres map onto texel centres: exact);
+- after greyscale a uint8 image is kept as one channel (r = g = b) while the
+  effects that follow allow it (per-pixel effects as tables, convolution on
+  the one channel, the opacity untouched): a quarter of the work.
 
 Effects that sample between texel centres or walk the image (scale, swirl,
 warp, morph, FXAA) and readers' shaders have no CPU path here: ``auto``
@@ -174,20 +177,31 @@ def _keep_alpha(out: np.ndarray, src: np.ndarray) -> np.ndarray:
     return out
 
 
-@lru_cache(maxsize=64)
-def _table(kind: str, factor: float) -> np.ndarray:
-    """(1, 256, 4) uint8: what the shader stores for each level of r, g, b; alpha unchanged."""
+def levels(p: Pass) -> np.ndarray:
+    """(256,) uint8: what per-pixel effect ``p`` stores for each level of r = g = b, computed in
+    float32 as its shader computes it (``shaders/image/point.glsl``)."""
     v = np.arange(256, dtype=np.float32) / np.float32(255.0)
-    c = v * np.float32(factor) if kind == "brightness" else np.float32(1.0) - v
-    stored = np.rint(np.clip(c, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
-    t = np.stack([stored, stored, stored, np.arange(256, dtype=np.uint8)], axis=-1)
-    return np.ascontiguousarray(t.reshape(1, 256, 4))
+    if isinstance(p, Grayscale):
+        w = np.asarray(p._w, np.float32)
+        c = v * w[0] + v * w[1] + v * w[2]
+    elif isinstance(p, Brightness):
+        c = v * np.float32(p.factor)
+    else:
+        c = np.float32(1.0) - v
+    return np.rint(np.clip(c, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
+
+
+def _rgba_table(p: Pass) -> np.ndarray:
+    """(1, 256, 4) uint8 for ``cv2.LUT``: :func:`levels` on r, g and b; alpha unchanged."""
+    stored = levels(p)
+    return np.ascontiguousarray(np.stack([stored, stored, stored, np.arange(256, dtype=np.uint8)],
+                                         axis=-1).reshape(1, 256, 4))
 
 
 def _brightness(p: Brightness, im: _Rgba) -> _Rgba:
     cv2 = require()
     if im.a.dtype == np.uint8:
-        return _Rgba(cv2.LUT(im.a, _table("brightness", p.factor)), im.opaque)
+        return _Rgba(cv2.LUT(im.a, _rgba_table(p)), im.opaque)
     return _Rgba(cv2.multiply(im.a, (p.factor, p.factor, p.factor, 1.0)), im.opaque)
 
 
@@ -279,24 +293,11 @@ def _convolve(p: Convolution, im: _Rgba) -> _Rgba:
     return _Rgba(out, im.opaque)
 
 
-def _grey_table(p: Pass) -> np.ndarray:
-    """(256,) uint8: what a per-pixel effect stores for each grey level (r = g = b)."""
-    v = np.arange(256, dtype=np.float32) / np.float32(255.0)
-    if isinstance(p, Grayscale):
-        w = np.asarray(p._w, np.float32)
-        c = v * w[0] + v * w[1] + v * w[2]
-    elif isinstance(p, Brightness):
-        c = v * np.float32(p.factor)
-    else:
-        c = np.float32(1.0) - v
-    return np.rint(np.clip(c, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
-
-
 def _grey_point(p: Pass, im: _Grey) -> _Grey:
     cv2 = require()
     if isinstance(p, Negative):
         return _Grey(cv2.bitwise_not(im.g), im.alpha_of, im.opaque)
-    return _Grey(cv2.LUT(im.g, _grey_table(p)).reshape(im.g.shape), im.alpha_of, im.opaque)
+    return _Grey(cv2.LUT(im.g, levels(p)).reshape(im.g.shape), im.alpha_of, im.opaque)
 
 
 def _grey_convolve(p: Convolution, im: _Grey) -> _Grey:
