@@ -41,14 +41,19 @@ CPU = "sintesis cpu (OpenCV inside)"
 def best_of(fn, repeat: int | None = None) -> tuple[float, float]:
     """Best wall time of ``repeat`` (≥ 2) runs, and the process CPU time of that run.
 
+    A call under 0.3 s runs more often (up to 15 times, or 2 s in all), so that the best of its
+    runs is not one that other work on the machine happened to slow down.
+
     CPU time counts every thread (llvmpipe renders on all cores, OpenCV too),
     so on a busy machine it shows the work done when the wall time cannot.
     """
     best = (float("inf"), float("inf"))
-    for _ in range(max(2, repeat or REPEAT)):
+    runs, spent = 0, 0.0
+    while runs < max(2, repeat or REPEAT) or (best[0] < 0.3 and runs < 15 and spent < 2.0):
         c0, t0 = time.process_time(), time.perf_counter()
         fn()
         t, c = time.perf_counter() - t0, time.process_time() - c0
+        runs, spent = runs + 1, spent + t
         if t < best[0]:
             best = (t, c)
     return best
