@@ -36,6 +36,8 @@ SIZES = (2048, 4096)
 
 REPEAT = 3
 CPU = "sintesis cpu (OpenCV inside)"
+PAIRS: dict = {}  # task → (the cpu backend's call, OpenCV's fastest call for it), timed in turn for the goal
+PAIRED_RUNS = 9
 
 
 def best_of(fn, repeat: int | None = None) -> tuple[float, float]:
@@ -57,6 +59,19 @@ def best_of(fn, repeat: int | None = None) -> tuple[float, float]:
         if t < best[0]:
             best = (t, c)
     return best
+
+
+def paired(cpu, opencv, runs: int = PAIRED_RUNS) -> tuple[float, float, float, float]:
+    """The two calls in turn, ``runs`` times each: best wall and CPU time of each. Taking turns
+    exposes both to the same load from other work, which a run of one after the other does not."""
+    best = [float("inf")] * 4
+    for _ in range(runs):
+        for k, fn in ((0, cpu), (2, opencv)):
+            c0, t0 = time.process_time(), time.perf_counter()
+            fn()
+            best[k] = min(best[k], time.perf_counter() - t0)
+            best[k + 1] = min(best[k + 1], time.process_time() - c0)
+    return tuple(best)
 
 
 def gaussian(n: int) -> np.ndarray:
@@ -87,6 +102,8 @@ def bench_convolution(img: np.ndarray, n: int) -> list[tuple[str, str, float]]:
     task = f"convolve {n}×{n} Gaussian"
     kf = k.astype(np.float32)
     gf = g.astype(np.float32)
+    PAIRS[task] = (lambda: imaging.convolve(img, k, backend="cpu"),
+                   lambda: cv2.sepFilter2D(img, -1, gf, gf, borderType=cv2.BORDER_REPLICATE))
     return [
         (task, "sintesis gl (two 1-D passes)", best_of(lambda: imaging.convolve(img, k, backend="gl"))),
         (task, "sintesis gl (one m×n pass)", best_of(lambda: imaging.convolve(img, k, separable=False,
@@ -112,6 +129,8 @@ def bench_general(img: np.ndarray) -> list[tuple[str, str, float]]:
     _check(imaging.convolve(small, k, backend="gl"), ref, "7x5 random")
     _check(imaging.convolve(small, k, backend="cpu"), ref, "7x5 random cpu")
     task = "convolve 7×5 random"
+    PAIRS[task] = (lambda: imaging.convolve(img, k, backend="cpu"),
+                   lambda: cv2.filter2D(img, -1, k.astype(np.float32), borderType=cv2.BORDER_REPLICATE))
     return [
         (task, "sintesis gl", best_of(lambda: imaging.convolve(img, k, backend="gl"))),
         (task, CPU, best_of(lambda: imaging.convolve(img, k, backend="cpu"))),
@@ -152,6 +171,7 @@ def bench_chain(img: np.ndarray) -> list[tuple[str, str, float]]:
     _check(imaging.chain(small, steps, backend="gl"), numpy_scipy(small), "chain")
     _check(imaging.chain(small, steps, backend="cpu"), numpy_scipy(small), "chain cpu")
     task = "chain grey→edges→×1.6"
+    PAIRS[task] = (lambda: imaging.chain(img, steps, backend="cpu"), lambda: opencv(img))
     return [
         (task, "sintesis gl chain", best_of(lambda: imaging.chain(img, steps, backend="gl"))),
         (task, CPU, best_of(lambda: imaging.chain(img, steps, backend="cpu"))),
@@ -172,21 +192,23 @@ def table(rows: list[tuple[str, str, tuple[float, float]]]) -> str:
 GOAL = 0.8  # the CPU backend at least 0.8× OpenCV's speed
 
 
-def summary(results: dict[int, list[tuple[str, str, tuple[float, float]]]], auto: str) -> str:
-    """Per task and size: GL, the CPU backend, the best OpenCV and scipy calls (wall), and OpenCV's time over
-    the CPU backend's, in wall time and in process CPU time (steadier when other work shares the cores)."""
-    lines = [f"{'task':<28} {'size':>5} {'gl (s)':>8} {'cpu (s)':>8} {'OpenCV (s)':>10} {'scipy (s)':>9} "
+def summary(results: dict[int, list[tuple[str, str, tuple[float, float]]]],
+            pairs: dict[int, dict[str, tuple[float, float, float, float]]], auto: str) -> str:
+    """Per task and size: GL, the best OpenCV and scipy calls (wall, from the table), and the goal's
+    ratio, OpenCV's time over the CPU backend's, from the two timed in turn (:func:`paired`), in wall
+    time and in process CPU time (steadier when other work shares the cores)."""
+    lines = [f"{'task':<28} {'size':>5} {'gl (s)':>8} {'scipy (s)':>9} {'cpu (s)':>8} {'OpenCV (s)':>10} "
              f"{'OpenCV ÷ cpu':>13} {'(cpu time)':>10} {'gl ÷ cpu':>9}  goal: ≥ {GOAL}"]
     for size, rows in results.items():
         for task in dict.fromkeys(r[0] for r in rows):
             mine = [r for r in rows if r[0] == task]
             gl = min(t for _, who, (t, _) in mine if who.startswith("sintesis gl"))
-            cpu, cpu_c = next(tc for _, who, tc in mine if who == CPU)
-            cv, cv_c = min(tc for _, who, tc in mine if who.startswith("cv2") or who == "OpenCV")
             sp = min(t for _, who, (t, _) in mine if "scipy" in who)
-            lines.append(f"{task:<28} {size:>5} {gl:>8.3f} {cpu:>8.3f} {cv:>10.3f} {sp:>9.3f} {cv / cpu:>13.2f} "
+            cpu, cpu_c, cv, cv_c = pairs[size][task]
+            lines.append(f"{task:<28} {size:>5} {gl:>8.3f} {sp:>9.3f} {cpu:>8.3f} {cv:>10.3f} {cv / cpu:>13.2f} "
                          f"{cv_c / cpu_c:>10.2f} {gl / cpu:>9.2f}  {'met' if cv / cpu >= GOAL else 'not met'}")
-    lines.append(f"backend='auto' here: {auto}")
+    lines.append(f"cpu and OpenCV here: the two calls in turn, best of {PAIRED_RUNS} each (OpenCV: sepFilter2D for "
+                 "the Gaussians, filter2D for 7×5, the chain's four calls); backend='auto' here: " + auto)
     return "\n".join(lines)
 
 
@@ -203,17 +225,18 @@ def main(argv: list[str] | None = None) -> str:
     from sintesis import imaging
     from sintesis.gl.context import get_context, info
     i = info(get_context())
-    results = {}
+    results, pairs = {}, {}
     texts = []
     for size in args.size:
         img = np.random.default_rng(1).integers(0, 256, (size, size, 4), dtype=np.uint8)
         img[..., 3] = 255
         rows = bench_convolution(img, 5) + bench_convolution(img, 15) + bench_general(img) + bench_chain(img)
         results[size] = rows
+        pairs[size] = {task: paired(*fns) for task, fns in PAIRS.items()}
         texts.append(f"image processing, {size}×{size} RGBA uint8, GL: {i['renderer']}, {os.cpu_count()} CPUs; "
                      f"best wall time of {REPEAT} runs; sintesis gl includes upload and download\n" + table(rows))
     auto = imaging.choose_backend(["grayscale", "convolve:edges", "brightness:1.6"], "auto")
-    text = "\n\n".join(texts) + "\n\n" + summary(results, auto)
+    text = "\n\n".join(texts) + "\n\n" + summary(results, pairs, auto)
     print(text)
     return text
 
