@@ -44,6 +44,7 @@ keeps them on GL (:func:`supports`).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 from typing import Sequence
 
@@ -285,10 +286,21 @@ def _filter(p: Convolution, src: np.ndarray) -> np.ndarray:
     return out.reshape(src.shape)
 
 
+@lru_cache(maxsize=1)
+def _helper() -> ThreadPoolExecutor:
+    """One thread that checks the opacity while OpenCV filters (both release the GIL)."""
+    return ThreadPoolExecutor(1, thread_name_prefix="sintesis-opacity")
+
+
 def _convolve(p: Convolution, im: _Rgba) -> _Rgba:
+    # The opacity is the centre pixel's: a kernel summing to 1 leaves an opacity of 255 at 255, so the
+    # copy back is needed only where some opacity is less (checked beside the filter, not before it).
+    unit = im.a.dtype == np.uint8 and abs(float(p.kernel.sum()) - 1.0) < ALPHA_SUM_TOL
+    check = _helper().submit(im.is_opaque) if unit and im.opaque is None else None
     out = _filter(p, im.a)
-    # The opacity is the centre pixel's: a kernel summing to 1 leaves an opacity of 255 at 255.
-    if not (im.a.dtype == np.uint8 and abs(float(p.kernel.sum()) - 1.0) < ALPHA_SUM_TOL and im.is_opaque()):
+    if check is not None:
+        check.result()
+    if not (unit and im.is_opaque()):
         _keep_alpha(out, im.a)
     return _Rgba(out, im.opaque)
 
