@@ -59,12 +59,24 @@ def _io(p, inputs: int = 1) -> None:
     p.add_argument("-o", "--output", required=True, help="output image file (written atomically)")
     p.add_argument("--tile", type=int, default=None, metavar="N",
                    help="process in tiles of at most N pixels a side (default: the GL limit)")
+    _backend(p)
+
+
+BACKEND_HELP = ("where the effect runs: gl (the GLSL passes), cpu (OpenCV, the cpu extra) or auto (cpu when GL is "
+                "a software rasteriser such as llvmpipe and the effect has a CPU path, else gl); default "
+                "$SINTESIS_IMAGE_BACKEND, else auto")
+
+
+def _backend(p) -> None:
+    p.add_argument("--backend", choices=["auto", "gl", "cpu"], default=None, help=BACKEND_HELP)
 
 
 def add_parser(sub) -> None:
     from ._args import examples
     p = sub.add_parser("image", help="image processing on the GPU: effects, convolution, warps, morphs (chapter 9)",
-                       description="Image processing on the GPU with fragment shaders (chapter 9).",
+                       description="Image processing on the GPU with fragment shaders (chapter 9). Where GL is a "
+                                   "software rasteriser (llvmpipe) the per-pixel effects, convolution and flips "
+                                   "run on the CPU with OpenCV instead, with the same pixels (--backend).",
                        **examples(EXAMPLES["convolve"][0], EXAMPLES["chain"][0], EXAMPLES["morph"][0]))
     effects = p.add_subparsers(dest="effect", metavar="EFFECT", parser_class=type(p))
     p.set_defaults(func=run, effect=None)
@@ -130,6 +142,7 @@ def add_parser(sub) -> None:
     m.add_argument("--pairs", metavar="FILE", help="point pairs, one 'xa ya xb yb' (pixels) per line")
     m.add_argument("--displace", metavar="FILE", help="offsets of the mesh on B, as for warp")
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+    _backend(e)
     e = effects.add_parser("fxaa", help="fast approximate antialiasing of a finished image (section 9.3)")
     _io(e)
     e = effects.add_parser("shader", help="run your own fragment shader over one or two images (Listings 9.1–9.3)",
@@ -154,6 +167,7 @@ def add_parser(sub) -> None:
     e.add_argument("--filter", choices=["nearest", "linear"], default="nearest",
                    help="how the images are sampled between texel centres (default nearest)")
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+    _backend(e)
 
     e = effects.add_parser("chain", help="several effects in one go: one upload, ping-pong passes, one download",
                            description="Steps are NAME[:VALUE[:VALUE…]] (values may be key=value): "
@@ -165,6 +179,7 @@ def add_parser(sub) -> None:
     e.add_argument("-o", "--output", required=True, help="output image file")
     e.add_argument("steps", nargs="+", metavar="STEP", help="effects in order")
     e.add_argument("--tile", type=int, default=None, metavar="N", help=argparse.SUPPRESS)
+    _backend(e)
 
     for name, parser in effects.choices.items():
         lines = EXAMPLES[{"greyscale": "grayscale"}.get(name, name)]
@@ -236,7 +251,8 @@ def run(args) -> int:
         displacement = imaging.load_displacement(args.displace, imaging.parse_grid(args.grid))[0] \
             if args.displace else None
         pairs = imaging.load_pairs(args.pairs) if args.pairs else None
-        frames = imaging.morph_frames(a, b, args.frames, args.grid, displacement, pairs, tile=tile)
+        frames = imaging.morph_frames(a, b, args.frames, args.grid, displacement, pairs, tile=tile,
+                                      backend=args.backend)
         write_frames(args.output, track(frames, args.frames, "image morph"), args.fps)
         h, w = a.shape[:2]
         print(f"{args.output} ({args.frames} frames, {w}x{h}, {args.fps:g} fps)")
@@ -251,8 +267,8 @@ def run(args) -> int:
         if effect in ("blend", "difference"):
             a, b = read_image(args.input_a), read_image(args.input_b)
             stages.update(1)
-            out = imaging.blend(a, b, args.alpha, tile=tile) if effect == "blend" else \
-                imaging.difference(a, b, tile=tile)
+            kw = {"tile": tile, "backend": args.backend}
+            out = imaging.blend(a, b, args.alpha, **kw) if effect == "blend" else imaging.difference(a, b, **kw)
             stages.update(1)
             write_image(args.output, out)
             stages.update(1)
@@ -275,25 +291,26 @@ def _effect(effect: str, img, args, tile):
     from .. import imaging
     from ..errors import ParameterError
     if effect == "brightness":
-        return imaging.brightness(img, args.factor, tile=tile), f"brightness ×{args.factor:g}"
+        return imaging.brightness(img, args.factor, tile=tile, backend=args.backend), f"brightness ×{args.factor:g}"
     if effect == "negative":
-        return imaging.negative(img, tile=tile), "negative"
+        return imaging.negative(img, tile=tile, backend=args.backend), "negative"
     if effect == "grayscale":
-        return imaging.grayscale(img, args.weights, tile=tile), f"grayscale ({args.weights})"
+        return imaging.grayscale(img, args.weights, tile=tile, backend=args.backend), f"grayscale ({args.weights})"
     if effect == "convolve":
         kernel = imaging.as_kernel(args.preset or args.kernel, args.normalize)
         note = imaging.even_note(kernel)
         if note:
             print(f"sintesis image convolve: {note}", file=sys.stderr)
-        out = imaging.convolve(img, kernel, wrap=args.wrap, tile=tile)
+        out = imaging.convolve(img, kernel, wrap=args.wrap, tile=tile, backend=args.backend)
         return out, f"{kernel.shape[0]}x{kernel.shape[1]} kernel, wrap {args.wrap}"
     if effect == "flip":
         how = "horizontal" if args.horizontal else "vertical"
-        return imaging.flip(img, how, tile=tile), f"flipped {how}"
+        return imaging.flip(img, how, tile=tile, backend=args.backend), f"flipped {how}"
     if effect == "scale":
-        return imaging.scale(img, args.factor, tile=tile), f"scaled ×{args.factor:g}"
+        return imaging.scale(img, args.factor, tile=tile, backend=args.backend), f"scaled ×{args.factor:g}"
     if effect == "swirl":
-        out = imaging.swirl(img, math.radians(args.angle), args.radius, _center(args.center), tile=tile)
+        out = imaging.swirl(img, math.radians(args.angle), args.radius, _center(args.center), tile=tile,
+                            backend=args.backend)
         return out, f"swirl {args.angle:g}°"
     if effect == "warp":
         grid = imaging.parse_grid(args.grid) if args.grid else None
@@ -301,12 +318,13 @@ def _effect(effect: str, img, args, tile):
             displacement, grid = imaging.load_displacement(args.displace, grid)
         else:
             displacement = args.function or "ripple"
-        return imaging.warp(img, displacement, grid, tile=tile), "warp"
+        return imaging.warp(img, displacement, grid, tile=tile, backend=args.backend), "warp"
     if effect == "fxaa":
-        return imaging.fxaa(img, tile=tile), "fxaa"
+        return imaging.fxaa(img, tile=tile, backend=args.backend), "fxaa"
     if effect == "chain":
         steps = swirl_radians(list(args.steps))
-        return imaging.chain(img, steps, tile=tile), f"{len(steps)} step{'s' if len(steps) != 1 else ''}"
+        out = imaging.chain(img, steps, tile=tile, backend=args.backend)
+        return out, f"{len(steps)} step{'s' if len(steps) != 1 else ''}"
     raise ParameterError(f"unknown effect {effect!r}")  # pragma: no cover - argparse offers only the above
 
 
@@ -339,7 +357,7 @@ def run_shader(args, tile: int | None) -> None:
     if p.inputs == 1 and given == 2:
         raise ParameterError(f"{p.label} reads one image (it declares no imagenB or image_b): drop INPUT2")
     images = [read_image(args.input)] + ([read_image(args.input2)] if given == 2 else [])
-    out = imaging.shader(images[0], p, *images[1:], tile=tile)
+    out = imaging.shader(images[0], p, *images[1:], tile=tile, backend=args.backend)
     write_image(args.output, out)
     _summary(args.output, out, p.label)
 

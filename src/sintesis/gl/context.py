@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import threading
+import weakref
 
 import moderngl
 
@@ -133,6 +134,29 @@ def info(ctx: moderngl.Context | None = None) -> dict:
 def is_llvmpipe(ctx: moderngl.Context | None = None) -> bool:
     """Whether the renderer is Mesa's llvmpipe (where reference images are compared)."""
     return "llvmpipe" in (ctx or get_context()).info["GL_RENDERER"]
+
+
+# Renderer strings of GL drivers that rasterise on the CPU: Mesa's llvmpipe, softpipe and swrast,
+# Google's SwiftShader, Microsoft's WARP ("Basic Render Driver"), Apple's software renderer.
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast", "swiftshader", "software rasterizer",
+                      "basic render driver", "apple software renderer")
+
+
+_software: "weakref.WeakKeyDictionary[moderngl.Context, bool]" = weakref.WeakKeyDictionary()
+
+
+def is_software_renderer(ctx: moderngl.Context | None = None) -> bool:
+    """Whether GL_RENDERER names a software rasteriser (:data:`SOFTWARE_RENDERERS`, any case).
+
+    Asked once per context (``ctx.info`` queries every limit anew)."""
+    ctx = ctx or get_context()
+    if isinstance(ctx, moderngl.Context) and ctx in _software:
+        return _software[ctx]
+    renderer = ctx.info["GL_RENDERER"].lower()
+    answer = any(name in renderer for name in SOFTWARE_RENDERERS)
+    if isinstance(ctx, moderngl.Context):
+        _software[ctx] = answer
+    return answer
 
 
 _KINDS = ("Buffer", "Texture", "Framebuffer", "Renderbuffer", "VertexArray", "Program", "Shader", "Query", "Sampler")
