@@ -242,7 +242,7 @@ def run(args) -> int:
     if args.workers is not None or args.scheduler:
         from ..animation.distributed import render_distributed
         report = render_distributed(job, frames, args.output, workers=args.workers, scheduler=args.scheduler,
-                                    resume=args.resume, progress=progress)
+                                    resume=args.resume, progress=progress, scene=scene)
     else:
         report = render_frames(job, frames, args.output, resume=args.resume, progress=progress, scene=scene)
     w, h = report.size
