@@ -70,11 +70,15 @@ _QUIET = ("distributed", "tornado", "asyncio", "bokeh")
 # ---------------------------------------------------------------------------------------------- the bundle
 
 def scene_files(scene_file: str | Path, scene) -> list[Path]:
-    """Every regular file a loaded ``scene`` (read from ``scene_file``) depends on, the scene file first."""
+    """Every regular file a loaded ``scene`` (read from ``scene_file``) depends on, the scene file first
+    (not sintesis's own files, such as the book's shaders, which every worker has)."""
     from ..watch import watched_files
+    package = Path(__file__).resolve().parents[1]  # the book's shaders and data: every worker has its own
     out: dict[Path, None] = {}
     for f in watched_files([Path(scene_file).resolve(), *scene.files]):
         f = Path(f)
+        if f.resolve().is_relative_to(package):
+            continue
         if f.is_dir():  # a cube-map folder: the files in it
             out.update(dict.fromkeys(c for c in sorted(f.iterdir()) if c.is_file()))
         elif f.is_file():
@@ -121,6 +125,18 @@ def _in_mirror(root: Path, name: str) -> Path:
 
 
 # --------------------------------------------------------------------------------------------- in a worker
+
+def dask_setup(worker=None) -> None:
+    """Preload of a local cluster's workers: Ctrl-C is the client's to handle (it closes the cluster).
+
+    The workers share the terminal's process group, so without this each would die of the same SIGINT
+    with a traceback of its own before the client could say "interrupted".
+    """
+    import signal
+    import threading
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
 
 def _frame_renderer(job: FrameJob) -> FrameRenderer:
     fr = _RENDERERS.get(job.key())
@@ -205,8 +221,28 @@ def _quiet_engine():
             logging.getLogger(name).setLevel(level)
 
 
+def check_scheduler_address(address: str) -> str:
+    """``address`` if dask can parse it as a scheduler's (a known scheme, a port 1…65535), else one line."""
+    _dask()
+    from distributed.comm.addressing import parse_address, parse_host_port
+    text = str(address).strip()
+    if not text:
+        raise ParameterError("--scheduler: empty address; expected e.g. tcp://HOST:8786")
+    try:
+        scheme, location = parse_address(text)
+        if scheme in ("tcp", "tls", "ws", "wss"):
+            host, port = parse_host_port(location, default_port=8786)
+            if not host or not 0 < int(port) < 65536:
+                raise ValueError(f"{'port ' + str(port) + ' is outside 1…65535' if host else 'no host'}")
+    except (ValueError, TypeError) as exc:
+        raise ParameterError(f"--scheduler {text!r}: not a scheduler address "
+                             f"({' '.join(str(exc).split())}); expected e.g. tcp://HOST:8786") from None
+    return text
+
+
 def _client(dd, workers: int | None, scheduler: str | None):
-    if scheduler:
+    if scheduler is not None:
+        scheduler = check_scheduler_address(scheduler)
         try:
             client = dd.Client(scheduler, timeout="20s")
         except (ValueError, TypeError) as exc:
@@ -222,7 +258,7 @@ def _client(dd, workers: int | None, scheduler: str | None):
             raise ParameterError(f"--scheduler {scheduler}: no worker joined within 60 s") from None
         return client, None
     cluster = dd.LocalCluster(n_workers=int(workers), processes=True, threads_per_worker=1, dashboard_address=None,
-                              silence_logs=logging.CRITICAL, env={"LP_NUM_THREADS": worker_threads(int(workers))})
+                              silence_logs=logging.CRITICAL, preload=[__name__], env={"LP_NUM_THREADS": worker_threads(int(workers))})
     return dd.Client(cluster), cluster
 
 
@@ -278,8 +314,10 @@ def render_distributed(job: FrameJob, frames: FrameRange, output: str | Path, wo
     that need not see this machine's disk; the frames are written here (``scene``: already loaded)."""
     if workers is not None and workers < 1:
         raise ParameterError(f"--workers must be ≥ 1, got {workers}")
-    if workers is None and not scheduler:
+    if workers is None and scheduler is None:
         raise ParameterError("render_distributed needs workers or a scheduler address")
+    if scheduler is not None:
+        check_scheduler_address(scheduler)  # before any file is touched
     kind = output_kind(output)
     report = Report()
     if kind == "sequence":
@@ -356,4 +394,5 @@ def _result(dd, fut, job) -> list[tuple]:
     return items
 
 
-__all__ = ["render_distributed", "render_batch_task", "scene_bundle", "scene_files", "worker_threads", "batches"]
+__all__ = ["render_distributed", "render_batch_task", "scene_bundle", "scene_files", "worker_threads", "batches",
+           "check_scheduler_address"]

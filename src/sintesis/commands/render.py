@@ -208,7 +208,7 @@ def run(args) -> int:
         return _watch(args)
     if args.frames is None:
         for flag, given in (("--fps", args.fps is not None), ("--resume", args.resume),
-                            ("--workers", args.workers is not None), ("--scheduler", args.scheduler)):
+                            ("--workers", args.workers is not None), ("--scheduler", args.scheduler is not None)):
             if given:
                 raise ParameterError(f"{flag} needs --frames A:B")
         from ..animation.video import VIDEO_SUFFIXES
@@ -237,9 +237,9 @@ def run(args) -> int:
     fps = args.fps if args.fps is not None else (anim.fps if anim is not None and anim.fps else 24.0)
     job = FrameJob(str(args.scene), tuple(args.set), args.allow_outside, args.size, args.samples, float(fps))
     progress = True if args.progress else None
-    if not args.scheduler:  # frames drawn on this machine: its driver decides the samples they get
+    if args.scheduler is None:  # frames drawn on this machine: its driver decides the samples they get
         note("render", _probe_samples(scene.samples if args.samples is None else args.samples))
-    if args.workers is not None or args.scheduler:
+    if args.workers is not None or args.scheduler is not None:
         from ..animation.distributed import render_distributed
         report = render_distributed(job, frames, args.output, workers=args.workers, scheduler=args.scheduler,
                                     resume=args.resume, progress=progress, scene=scene)
