@@ -46,6 +46,7 @@ cores // the workers on that host.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import logging
 import os
 import shutil
@@ -61,6 +62,7 @@ from .frames import FrameJob, FrameRenderer, Report, pending_frames, progress_ba
 from .video import VideoWriter, frame_path, output_kind
 
 EXTRA_HINT = "pip install 'sintesis[distributed]'"
+IN_FLIGHT = 3  # batches queued per worker at a time
 MAX_BATCH = 16  # frames per task at most: a lost worker costs at most this many frames of work again
 _RENDERERS: dict[tuple, FrameRenderer] = {}  # per worker process: job key → its scene and renderer
 _MIRRORS: dict[str, Path] = {}  # per worker process: bundle digest → private folder holding its files
@@ -210,10 +212,10 @@ def worker_threads(workers: int, cores: int | None = None) -> str:
 
 @contextmanager
 def _quiet_engine():
-    """The engine's loggers at CRITICAL while a render runs (a worker lost or Ctrl-C is ours to report)."""
+    """The engine's loggers off while a render runs (a worker lost or Ctrl-C is ours to report)."""
     saved = {name: logging.getLogger(name).level for name in _QUIET}
     for name in _QUIET:
-        logging.getLogger(name).setLevel(logging.CRITICAL)
+        logging.getLogger(name).setLevel(logging.CRITICAL + 1)  # even its CRITICAL "closed comm" lines
     try:
         yield
     finally:
@@ -230,6 +232,9 @@ def check_scheduler_address(address: str) -> str:
         raise ParameterError("--scheduler: empty address; expected e.g. tcp://HOST:8786")
     try:
         scheme, location = parse_address(text)
+        from distributed.comm.registry import backends
+        if scheme not in backends:
+            raise ValueError(f"unknown address scheme {scheme!r} (known: {', '.join(sorted(backends))})")
         if scheme in ("tcp", "tls", "ws", "wss"):
             host, port = parse_host_port(location, default_port=8786)
             if not host or not 0 < int(port) < 65536:
@@ -258,7 +263,7 @@ def _client(dd, workers: int | None, scheduler: str | None):
             raise ParameterError(f"--scheduler {scheduler}: no worker joined within 60 s") from None
         return client, None
     cluster = dd.LocalCluster(n_workers=int(workers), processes=True, threads_per_worker=1, dashboard_address=None,
-                              silence_logs=logging.CRITICAL, preload=[__name__], env={"LP_NUM_THREADS": worker_threads(int(workers))})
+                              silence_logs=logging.CRITICAL + 1, preload=[__name__], env={"LP_NUM_THREADS": worker_threads(int(workers))})
     return dd.Client(cluster), cluster
 
 
@@ -351,19 +356,38 @@ def render_distributed(job: FrameJob, frames: FrameRange, output: str | Path, wo
     return report
 
 
-def _run(dd, client, job, todo, kind, pattern, suffix, bundle, output, report, progress) -> None:
-    n = len(client.scheduler_info().get("workers", {})) or 1
-    [data] = client.scatter([bundle], broadcast=True, hash=False)
+def _workers(client) -> int:
+    return len(client.scheduler_info().get("workers", {})) or 1
+
+
+def _completed(dd, client, job, todo, suffix, data):
+    """Each batch's frames as it completes; about ``IN_FLIGHT`` batches a worker are queued at a time, so a
+    long film neither floods the scheduler nor makes Ctrl-C wait for thousands of tasks to be cancelled."""
     tag = uuid.uuid4().hex[:12]
-    futures = [client.submit(render_batch_task, job, b, suffix, data, pure=False,
+    pending = iter(batches(todo, _workers(client)))
+
+    def submit(b):
+        return client.submit(render_batch_task, job, b, suffix, data, pure=False,
                              key=f"sintesis-frames-{tag}-{b[0]}-{b[-1]}")
-               for b in batches(todo, n)]
+
+    first = [submit(b) for b in itertools.islice(pending, IN_FLIGHT * _workers(client))]
+    running = dd.as_completed(first)
+    for fut in running:
+        items = _result(dd, fut, job)
+        for b in itertools.islice(pending, max(1, IN_FLIGHT * _workers(client) - running.count())):
+            running.add(submit(b))  # workers that joined since get work too
+        yield items
+
+
+def _run(dd, client, job, todo, kind, pattern, suffix, bundle, output, report, progress) -> None:
+    [data] = client.scatter([bundle], broadcast=True, hash=False)
+    results = _completed(dd, client, job, todo, suffix, data)
     with progress_bar(len(todo), progress) as bar:
         if kind == "sequence":
-            for fut in dd.as_completed(futures):
-                for item in _result(dd, fut, job):
-                    _write_bytes(frame_path(pattern, item[0]), item[1])
-                    report.rendered.append(item[0])
+            for items in results:
+                for k, encoded in items:
+                    _write_bytes(frame_path(pattern, k), encoded)
+                    report.rendered.append(k)
                     bar.update(1)
             report.rendered.sort()
             return
@@ -371,9 +395,9 @@ def _run(dd, client, job, todo, kind, pattern, suffix, bundle, output, report, p
         order = iter(todo)
         nxt = next(order, None)
         with VideoWriter(output, job.fps) as out:
-            for fut in dd.as_completed(futures):
-                for item in _result(dd, fut, job):
-                    waiting[item[0]] = item[1]
+            for items in results:
+                for k, encoded in items:
+                    waiting[k] = encoded
                     bar.update(1)
                 while nxt is not None and nxt in waiting:  # append strictly in frame order
                     out.append(_decode(waiting.pop(nxt)))
