@@ -1,8 +1,8 @@
 """``make bench``: every benchmark in one run on one machine, one table, written to ``benchmarks/RESULTS.md``.
 
 W1–W5 come from ``bench_render.py`` (sintesis, the raw-moderngl floor, pyrender,
-PyVista/VTK, each in its own process); W6 from ``bench_particles.py`` and W7 from
-``bench_image.py`` when those exist; then a profile of W2 through sintesis (where
+PyVista/VTK, each in its own process); W6 from ``bench_particles.py``, W7 from
+``bench_image.py`` and W10 (frames on dask workers) from ``bench_frames.py`` when those exist; then a profile of W2 through sintesis (where
 its time per object goes). First frames go to ``benchmarks/out/`` with one
 side-by-side picture per workload, so a person can see that every contender
 drew the same thing.
@@ -32,7 +32,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import bench_render as br  # noqa: E402
 
-ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7"]
+ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7", "W10"]
 PACKAGES = ["numpy", "moderngl", "glcontext", "pyrender", "PyOpenGL", "trimesh", "pyvista", "vtk", "scipy",
             "opencv-python-headless", "pyinstrument"]
 
@@ -312,6 +312,11 @@ def main(argv: list[str] | None = None) -> int:
                                        ["--size", "256"] if args.quick else [],
                                        "convolution 5×5, 15×15 and a 3-effect chain, "
                                        + ("256×256 (quick)" if args.quick else "4096×4096 RGBA"))
+        if "W10" in only:
+            sections += module_section("W10: frames on workers", "bench_frames",
+                                       ["--frames", "24", "--repeats", "1"] if args.quick else [],
+                                       ("24" if args.quick else "240") + " frames at 320×240 to PNG: serial against "
+                                       "1 and 2 local dask workers that share no disk with the client")
         if not args.no_profile and not args.quick and "W2" in only:
             sections += profile_section(data, args.out, frames=10)
     gl = next((r for r in results if r.get("contender") == "floor" and "gl_renderer" in r), {})
