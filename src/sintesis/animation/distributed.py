@@ -103,6 +103,15 @@ def scene_bundle(scene_file: str | Path, scene) -> dict:
     return {"digest": h.hexdigest(), "scene": Path(scene_file).resolve().as_posix(), "files": files}
 
 
+def _scratch() -> str | None:
+    """The worker's own scratch folder (dask removes it, also one a killed worker left); None: not a worker."""
+    try:
+        from distributed import get_worker
+        return get_worker().local_directory
+    except (ImportError, ValueError, AttributeError):
+        return None
+
+
 def _mirror(bundle: dict) -> Path:
     """In a worker: the private folder holding ``bundle``'s files at their absolute paths (made once)."""
     root = _MIRRORS.get(bundle["digest"])
@@ -110,7 +119,7 @@ def _mirror(bundle: dict) -> Path:
         return root
     for old in list(_MIRRORS):  # one film at a time per worker
         shutil.rmtree(_MIRRORS.pop(old), ignore_errors=True)
-    root = Path(tempfile.mkdtemp(prefix="sintesis-scene-"))
+    root = Path(tempfile.mkdtemp(prefix="sintesis-scene-", dir=_scratch()))
     for name, data in bundle["files"].items():
         dest = root / PurePosixPath(name).relative_to("/")
         dest.parent.mkdir(parents=True, exist_ok=True)
@@ -321,8 +330,9 @@ def render_distributed(job: FrameJob, frames: FrameRange, output: str | Path, wo
         raise ParameterError(f"--workers must be ≥ 1, got {workers}")
     if workers is None and scheduler is None:
         raise ParameterError("render_distributed needs workers or a scheduler address")
+    dd = _dask()  # before any file is touched: a missing extra, a bad address
     if scheduler is not None:
-        check_scheduler_address(scheduler)  # before any file is touched
+        check_scheduler_address(scheduler)
     kind = output_kind(output)
     report = Report()
     if kind == "sequence":
@@ -342,7 +352,6 @@ def render_distributed(job: FrameJob, frames: FrameRange, output: str | Path, wo
                    job.samples, job.fps)
     if not todo:
         return report
-    dd = _dask()
     bundle = scene_bundle(job.scene, scene)
     with _quiet_engine():
         client, cluster = _client(dd, workers, scheduler)
