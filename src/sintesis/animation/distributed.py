@@ -41,6 +41,15 @@ run on), unless ``LP_NUM_THREADS`` is already set, which is then passed on
 as it is. Workers of an external cluster are started by their owner: give
 each ``dask worker --nthreads 1`` and ``LP_NUM_THREADS`` = the host's
 cores // the workers on that host.
+
+**Byte-identical frames.** A frame drawn on a worker is the serial
+render's, byte for byte, when the worker draws with the same numeric
+environment: the same sintesis, numpy and Mesa, and the same BLAS threads —
+numpy's results can differ in the last bit with ``OPENBLAS_NUM_THREADS``,
+and now and then a pixel by one level. dask's nanny starts workers with
+``OMP_NUM_THREADS=MKL_NUM_THREADS=OPENBLAS_NUM_THREADS=1``; a local cluster
+leaves those as they are in this process instead. For workers you start,
+set those variables as the client has them (or start them ``--no-nanny``).
 """
 
 from __future__ import annotations
@@ -66,20 +75,28 @@ IN_FLIGHT = 3  # batches queued per worker at a time
 MAX_BATCH = 16  # frames per task at most: a lost worker costs at most this many frames of work again
 _RENDERERS: dict[tuple, FrameRenderer] = {}  # per worker process: job key → its scene and renderer
 _MIRRORS: dict[str, Path] = {}  # per worker process: bundle digest → private folder holding its files
+BLAS_THREADS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")  # left as they are here
 _QUIET = ("distributed", "tornado", "asyncio", "bokeh")
 
 
 # ---------------------------------------------------------------------------------------------- the bundle
 
+def absolute(path: str | Path) -> Path:
+    """``path`` made absolute with its folder resolved but not its last part: a scene file that is a link
+    keeps its own folder as the one its relative references start from, as :func:`load_scene` reads it."""
+    p = Path(path)
+    return p.parent.resolve() / p.name
+
+
 def scene_files(scene_file: str | Path, scene) -> list[Path]:
     """Every regular file a loaded ``scene`` (read from ``scene_file``) depends on, the scene file first
-    (not sintesis's own files, such as the book's shaders, which every worker has)."""
+    (not the book's shaders in sintesis itself, which every worker has)."""
+    from ..glsl import SHADER_DIR
     from ..watch import watched_files
-    package = Path(__file__).resolve().parents[1]  # the book's shaders and data: every worker has its own
-    out: dict[Path, None] = {}
-    for f in watched_files([Path(scene_file).resolve(), *scene.files]):
+    out: dict[Path, None] = {absolute(scene_file): None}
+    for f in watched_files(scene.files):
         f = Path(f)
-        if f.resolve().is_relative_to(package):
+        if f.resolve().is_relative_to(SHADER_DIR):
             continue
         if f.is_dir():  # a cube-map folder: the files in it
             out.update(dict.fromkeys(c for c in sorted(f.iterdir()) if c.is_file()))
@@ -93,14 +110,14 @@ def scene_bundle(scene_file: str | Path, scene) -> dict:
     files = {}
     for f in scene_files(scene_file, scene):
         try:
-            files[Path(f).resolve().as_posix()] = Path(f).read_bytes()
+            files[absolute(f).as_posix()] = Path(f).read_bytes()
         except OSError as exc:
             raise ParameterError(f"{f}: cannot read a file of the scene to send to the workers "
                                  f"({exc.strerror or exc})") from None
     h = hashlib.sha256()
     for name in sorted(files):
         h.update(name.encode("utf-8", "surrogateescape") + b"\0" + hashlib.sha256(files[name]).digest())
-    return {"digest": h.hexdigest(), "scene": Path(scene_file).resolve().as_posix(), "files": files}
+    return {"digest": h.hexdigest(), "scene": absolute(scene_file).as_posix(), "files": files}
 
 
 def _scratch() -> str | None:
@@ -121,7 +138,7 @@ def _mirror(bundle: dict) -> Path:
         shutil.rmtree(_MIRRORS.pop(old), ignore_errors=True)
     root = Path(tempfile.mkdtemp(prefix="sintesis-scene-", dir=_scratch()))
     for name, data in bundle["files"].items():
-        dest = root / PurePosixPath(name).relative_to("/")
+        dest = _in_mirror(root, name)
         dest.parent.mkdir(parents=True, exist_ok=True)
         dest.write_bytes(data)
     (root / ".out").mkdir()
@@ -132,7 +149,10 @@ def _mirror(bundle: dict) -> Path:
 
 
 def _in_mirror(root: Path, name: str) -> Path:
-    return root / PurePosixPath(name).relative_to("/")
+    rel = PurePosixPath(name).relative_to("/")
+    if ".." in rel.parts:  # the client sends resolved paths; anything else stays out of the folder
+        raise ParameterError(f"{name}: not a resolved absolute path")
+    return root / rel
 
 
 # --------------------------------------------------------------------------------------------- in a worker
@@ -271,8 +291,16 @@ def _client(dd, workers: int | None, scheduler: str | None):
             client.close()
             raise ParameterError(f"--scheduler {scheduler}: no worker joined within 60 s") from None
         return client, None
-    cluster = dd.LocalCluster(n_workers=int(workers), processes=True, threads_per_worker=1, dashboard_address=None,
-                              silence_logs=logging.CRITICAL + 1, preload=[__name__], env={"LP_NUM_THREADS": worker_threads(int(workers))})
+    import dask
+    # dask starts workers with one BLAS/OpenMP thread (OMP_NUM_THREADS=1 …); numpy's results then differ from
+    # this process's in the last bit now and then, and a frame by a pixel's level: the workers get this
+    # process's environment instead, so their frames are the serial render's, byte for byte.
+    spawn_env = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
+                 if k not in BLAS_THREADS}
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": spawn_env}):
+        cluster = dd.LocalCluster(n_workers=int(workers), processes=True, threads_per_worker=1,
+                                  dashboard_address=None, silence_logs=logging.CRITICAL + 1, preload=[__name__],
+                                  env={"LP_NUM_THREADS": worker_threads(int(workers))})
     return dd.Client(cluster), cluster
 
 
@@ -348,7 +376,7 @@ def render_distributed(job: FrameJob, frames: FrameRange, output: str | Path, wo
         scene = load_scene(job.scene, job.overrides, allow_outside=job.allow_outside)
     w, h = job.size or scene.size
     report.size = (int(w), int(h))
-    job = FrameJob(str(Path(job.scene).resolve()), job.overrides, job.allow_outside, (int(w), int(h)),
+    job = FrameJob(str(absolute(job.scene)), job.overrides, job.allow_outside, (int(w), int(h)),
                    job.samples, job.fps)
     if not todo:
         return report
@@ -428,4 +456,4 @@ def _result(dd, fut, job) -> list[tuple]:
 
 
 __all__ = ["render_distributed", "render_batch_task", "scene_bundle", "scene_files", "worker_threads", "batches",
-           "check_scheduler_address"]
+           "check_scheduler_address", "absolute"]
