@@ -296,3 +296,25 @@ def test_a_worker_killed_mid_run_loses_no_frame(hidden, run_cli):
     assert code == 0, err
     for k in range(total):
         assert (out / f"{k:03d}.png").read_bytes() == (hidden.job / "b" / "s" / f"{k:03d}.png").read_bytes(), k
+
+
+def test_local_workers_get_their_share_of_cores_and_the_clients_blas_threads(monkeypatch):
+    """LP_NUM_THREADS = cores // workers each; BLAS/OpenMP threads as here (dask's default of one changes
+    numpy's last bits, and a frame of anim_shaders by a pixel's level), so frames match a serial render's."""
+    import distributed as dd
+    from sintesis.animation.distributed import BLAS_THREADS, _client, _close, _quiet_engine
+    monkeypatch.delenv("LP_NUM_THREADS", raising=False)
+    monkeypatch.setenv("MKL_NUM_THREADS", "3")
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    with _quiet_engine():
+        client, cluster = _client(dd, 2, None)
+        try:
+            env = client.run(lambda: {k: os.environ.get(k) for k in ("LP_NUM_THREADS", *BLAS_THREADS)})
+        finally:
+            _close(client, cluster)
+    cores = len(os.sched_getaffinity(0))
+    assert len(env) == 2
+    for e in env.values():
+        assert e["LP_NUM_THREADS"] == str(max(1, cores // 2))
+        assert e["MKL_NUM_THREADS"] == "3" and e["OPENBLAS_NUM_THREADS"] is None
+        assert e["OMP_NUM_THREADS"] == os.environ.get("OMP_NUM_THREADS")
