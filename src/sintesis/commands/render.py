@@ -66,7 +66,8 @@ def add_parser(sub) -> None:
     a.add_argument("--workers", type=int, metavar="N",
                    help="spread the frames over N worker processes on this machine (dask LocalCluster)")
     a.add_argument("--scheduler", metavar="ADDRESS",
-                   help="send the frames to a running dask cluster, e.g. tcp://HOST:8786")
+                   help="send the frames to a running dask cluster, e.g. tcp://HOST:8786 (its workers need not "
+                        "see this machine's files: the scene's files go to them, the frames come back)")
     a.add_argument("--progress", action="store_true",
                    help="show the progress bar even when stderr is not a terminal")
     p.set_defaults(func=run)
