@@ -23,11 +23,11 @@ fade, a moving light) unless ``--scene`` says otherwise. Run:
 from __future__ import annotations
 
 import argparse
-import logging
 import os
 import shutil
 import tempfile
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 
@@ -38,18 +38,31 @@ def _warm_worker() -> int:
     return os.getpid()
 
 
-def fixed_cost(workers: int, threads: str) -> float:
+@contextmanager
+def lp_threads(value: str | None):
+    """``LP_NUM_THREADS`` set to ``value`` for the block (None: left unset, so the workers get the rule's)."""
+    old = os.environ.pop("LP_NUM_THREADS", None)
+    if value is not None:
+        os.environ["LP_NUM_THREADS"] = value
+    try:
+        yield
+    finally:
+        os.environ.pop("LP_NUM_THREADS", None)
+        if old is not None:
+            os.environ["LP_NUM_THREADS"] = old
+
+
+def fixed_cost(workers: int) -> float:
     """Seconds to start a LocalCluster as render_distributed does, warm each worker, and close it."""
-    from dask.distributed import Client, LocalCluster
-    from sintesis.animation.distributed import _quiet_engine
+    import distributed as dd
+    from sintesis.animation.distributed import _client, _close, _quiet_engine, environ_kept
     t0 = time.perf_counter()
-    with _quiet_engine():
-        cluster = LocalCluster(n_workers=workers, processes=True, threads_per_worker=1, dashboard_address=None,
-                               silence_logs=logging.CRITICAL + 1, env={"LP_NUM_THREADS": threads})
-        client = Client(cluster)
-        client.run(_warm_worker)
-        client.close()
-        cluster.close()
+    with _quiet_engine(), environ_kept():
+        client, cluster = _client(dd, workers, None)
+        try:
+            client.run(_warm_worker)
+        finally:
+            _close(client, cluster)
     return time.perf_counter() - t0
 
 
@@ -69,28 +82,11 @@ def main(argv=None) -> None:
     job = FrameJob(str(scene), size=(w, h), fps=24.0)
     frames = FrameRange(0, args.frames)
     cores = len(os.sched_getaffinity(0))
-    own = os.environ.pop("LP_NUM_THREADS", None)  # the rule, not the caller's setting, for the first rows
-
-    def with_threads(value, fn):
-        def run(out):
-            old = os.environ.get("LP_NUM_THREADS")
-            if value is not None:
-                os.environ["LP_NUM_THREADS"] = value
-            try:
-                return fn(out)
-            finally:
-                if old is None:
-                    os.environ.pop("LP_NUM_THREADS", None)
-                else:
-                    os.environ["LP_NUM_THREADS"] = old
-        return run
-
-    contenders = {  # name → (run, workers, LP_NUM_THREADS per worker)
-        "serial": (lambda out: render_frames(job, frames, out), 0, "-"),
-        "workers=1": (lambda out: render_distributed(job, frames, out, workers=1), 1, worker_threads(1)),
-        "workers=2": (lambda out: render_distributed(job, frames, out, workers=2), 2, worker_threads(2)),
-        "workers=2, LP=cores": (with_threads(str(cores), lambda out: render_distributed(job, frames, out, workers=2)),
-                                2, str(cores)),
+    contenders = {  # name → (run, workers, LP_NUM_THREADS given to the workers; None: the rule's)
+        "serial": (lambda out: render_frames(job, frames, out), 0, None),
+        "workers=1": (lambda out: render_distributed(job, frames, out, workers=1), 1, None),
+        "workers=2": (lambda out: render_distributed(job, frames, out, workers=2), 2, None),
+        "workers=2, LP=cores": (lambda out: render_distributed(job, frames, out, workers=2), 2, str(cores)),
     }
     best = {k: float("inf") for k in contenders}
     fixed = {}
@@ -100,32 +96,32 @@ def main(argv=None) -> None:
             for name, (fn, n, threads) in contenders.items():
                 folder = tmp / name.replace(", ", "-").replace("=", "")
                 shutil.rmtree(folder, ignore_errors=True)
-                t0 = time.perf_counter()
-                report = fn(folder / "%04d.png")
-                dt = time.perf_counter() - t0
+                with lp_threads(threads):
+                    t0 = time.perf_counter()
+                    report = fn(folder / "%04d.png")
+                    dt = time.perf_counter() - t0
+                    if n:
+                        fixed[name] = min(fixed.get(name, float("inf")), fixed_cost(n))
                 assert len(report.rendered) == args.frames, name
                 best[name] = min(best[name], dt)
-                if n:
-                    fixed[name] = min(fixed.get(name, float("inf")), fixed_cost(n, threads))
         serial = sorted((tmp / "serial").glob("*.png"))
         for name in contenders:
             folder = tmp / name.replace(", ", "-").replace("=", "")
             assert [f.read_bytes() for f in sorted(folder.glob("*.png"))] == [f.read_bytes() for f in serial], name
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-        if own is not None:
-            os.environ["LP_NUM_THREADS"] = own
     print(f"{args.frames} frames at {w}x{h} of {Path(scene).name} to PNG, best of {args.repeats}; {cores} cores; "
           f"every contender's files byte-identical to serial's")
-    print(f"{'contender':>20} {'LP threads':>10} {'wall s':>7} {'frames/s':>9} {'vs serial':>9} {'fixed s':>8} "
+    print(f"{'contender':>20} {'LP threads':>11} {'wall s':>7} {'frames/s':>9} {'vs serial':>9} {'fixed s':>8} "
           f"{'frames/s net':>12} {'net vs serial':>13}")
     s_fps = args.frames / best["serial"]
     for name, (_, n, threads) in contenders.items():
+        threads = "-" if not n else threads or worker_threads(n, cores) + " (rule)"
         dt = best[name]
         fps = args.frames / dt
         fx = fixed.get(name, 0.0)
         net = args.frames / max(dt - fx, 1e-9)
-        print(f"{name:>20} {threads:>10} {dt:>7.2f} {fps:>9.1f} {fps / s_fps:>9.2f} "
+        print(f"{name:>20} {threads:>11} {dt:>7.2f} {fps:>9.1f} {fps / s_fps:>9.2f} "
               f"{(f'{fx:.2f}' if n else '-'):>8} {net:>12.1f} {net / s_fps:>13.2f}")
 
 

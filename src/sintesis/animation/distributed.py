@@ -274,6 +274,20 @@ def check_scheduler_address(address: str) -> str:
     return text
 
 
+@contextmanager
+def environ_kept():
+    """This process's environment as it was after the block: dask's nanny writes its worker settings
+    (``OMP_NUM_THREADS=1``, ``PYTHONHASHSEED`` …) into ``os.environ`` before spawning a worker and leaves
+    them there, where every later subprocess (and the next cluster's workers) would inherit them."""
+    saved = dict(os.environ)
+    try:
+        yield
+    finally:
+        if dict(os.environ) != saved:
+            os.environ.clear()
+            os.environ.update(saved)
+
+
 def _client(dd, workers: int | None, scheduler: str | None):
     if scheduler is not None:
         scheduler = check_scheduler_address(scheduler)
@@ -381,7 +395,7 @@ def render_distributed(job: FrameJob, frames: FrameRange, output: str | Path, wo
     if not todo:
         return report
     bundle = scene_bundle(job.scene, scene)
-    with _quiet_engine():
+    with _quiet_engine(), environ_kept():
         client, cluster = _client(dd, workers, scheduler)
         try:
             _run(dd, client, job, todo, kind, pattern, suffix, bundle, output, report, progress)
@@ -456,4 +470,5 @@ def _result(dd, fut, job) -> list[tuple]:
 
 
 __all__ = ["render_distributed", "render_batch_task", "scene_bundle", "scene_files", "worker_threads", "batches",
-           "check_scheduler_address", "absolute"]
+           "check_scheduler_address", "absolute",
+           "environ_kept"]
