@@ -302,16 +302,18 @@ def test_local_workers_get_their_share_of_cores_and_the_clients_blas_threads(mon
     """LP_NUM_THREADS = cores // workers each; BLAS/OpenMP threads as here (dask's default of one changes
     numpy's last bits, and a frame of anim_shaders by a pixel's level), so frames match a serial render's."""
     import distributed as dd
-    from sintesis.animation.distributed import BLAS_THREADS, _client, _close, _quiet_engine
+    from sintesis.animation.distributed import BLAS_THREADS, _client, _close, _quiet_engine, environ_kept
     monkeypatch.delenv("LP_NUM_THREADS", raising=False)
     monkeypatch.setenv("MKL_NUM_THREADS", "3")
     monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
-    with _quiet_engine():
+    before = dict(os.environ)
+    with _quiet_engine(), environ_kept():
         client, cluster = _client(dd, 2, None)
         try:
             env = client.run(lambda: {k: os.environ.get(k) for k in ("LP_NUM_THREADS", *BLAS_THREADS)})
         finally:
             _close(client, cluster)
+    assert dict(os.environ) == before  # dask's nanny wrote its settings here; they are gone again
     cores = len(os.sched_getaffinity(0))
     assert len(env) == 2
     for e in env.values():
