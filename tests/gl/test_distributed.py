@@ -209,7 +209,7 @@ class HiddenCluster:
                 p.terminate()
         for p in self.procs:
             try:
-                p.wait(timeout=20)
+                p.wait(timeout=5)
             except subprocess.TimeoutExpired:
                 p.kill()
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -71,8 +72,14 @@ def test_malformed_scheduler_address_is_one_line(tmp_path, run_cli, address, mat
 def test_failing_frame_on_a_worker_names_the_scene_and_the_frame(tmp_path):
     pytest.importorskip("distributed")
     scene = write_scene(tmp_path, "1 / (time - 0.5)")  # frame 12 of 24 fps divides by zero
-    p = sintesis("render", scene, "--frames", "0:24", "--fps", "24", "-o", tmp_path / "f.mp4", "--workers", "1")
-    out, err = p.communicate(timeout=180)
+    with socket.socket() as busy:  # dask's default HTTP port taken: its "Port 8787 is already in use" warning
+        try:
+            busy.bind(("", 8787))
+            busy.listen()
+        except OSError:
+            pass  # taken already, which is as good
+        p = sintesis("render", scene, "--frames", "0:24", "--fps", "24", "-o", tmp_path / "f.mp4", "--workers", "1")
+        out, err = p.communicate(timeout=180)
     assert p.returncode == 2, err
     line = one_line(err)
     assert str(scene) in line and "frame 12" in line and "1 / (time - 0.5)" in line and "division by zero" in line

@@ -311,7 +311,9 @@ def _client(dd, workers: int | None, scheduler: str | None):
     # process's environment instead, so their frames are the serial render's, byte for byte.
     spawn_env = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
                  if k not in BLAS_THREADS}
-    with dask.config.set({"distributed.nanny.pre-spawn-environ": spawn_env}):
+    import warnings
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": spawn_env}), warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # e.g. "Port 8787 is already in use" (its HTTP server takes another)
         cluster = dd.LocalCluster(n_workers=int(workers), processes=True, threads_per_worker=1,
                                   dashboard_address=None, silence_logs=logging.CRITICAL + 1, preload=[__name__],
                                   env={"LP_NUM_THREADS": worker_threads(int(workers))})
