@@ -71,7 +71,8 @@ def add_parser(sub) -> None:
     a.add_argument("--workers", type=int, metavar="N",
                    help="spread the frames over N worker processes on this machine (dask LocalCluster)")
     a.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address,
-                   help="send the frames to a running dask cluster, e.g. tcp://HOST:8786")
+                   help="send the frames to a running dask cluster, e.g. tcp://HOST:8786 (its workers need not "
+                        "see this machine's files: the scene's files go to them, the frames come back)")
     a.add_argument("--progress", action="store_true",
                    help="show the progress bar even when stderr is not a terminal")
     p.set_defaults(func=run)
@@ -227,7 +228,7 @@ def run(args) -> int:
         return _watch(args)
     if args.frames is None:
         for flag, given in (("--fps", args.fps is not None), ("--resume", args.resume),
-                            ("--workers", args.workers is not None), ("--scheduler", args.scheduler)):
+                            ("--workers", args.workers is not None), ("--scheduler", args.scheduler is not None)):
             if given:
                 raise ParameterError(f"{flag} needs --frames A:B")
         from ..animation.video import VIDEO_SUFFIXES
@@ -260,12 +261,12 @@ def run(args) -> int:
     fps = args.fps if args.fps is not None else (anim.fps if anim is not None and anim.fps else 24.0)
     job = FrameJob(str(args.scene), tuple(args.set), args.allow_outside, args.size, args.samples, float(fps))
     progress = True if args.progress else None
-    if not args.scheduler:  # frames drawn on this machine: its driver decides the samples they get
+    if args.scheduler is None:  # frames drawn on this machine: its driver decides the samples they get
         note("render", _probe_samples(scene.samples if args.samples is None else args.samples))
-    if args.workers is not None or args.scheduler:
+    if args.workers is not None or args.scheduler is not None:
         from ..animation.distributed import render_distributed
         report = render_distributed(job, frames, args.output, workers=args.workers, scheduler=args.scheduler,
-                                    resume=args.resume, progress=progress)
+                                    resume=args.resume, progress=progress, scene=scene)
     else:
         report = render_frames(job, frames, args.output, resume=args.resume, progress=progress, scene=scene)
     w, h = report.size
