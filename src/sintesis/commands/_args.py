@@ -52,15 +52,3 @@ def finite(text: str) -> float:
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
     return value
-
-
-_ADDRESS = re.compile(r"(?:(tcp|tls|ws|wss|ucx)://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9][A-Za-z0-9.\-]*):(\d{1,5})")
-
-
-def scheduler_address(text: str) -> str:
-    """A dask scheduler address ``[tcp://]HOST:PORT`` (tls, ws, wss, ucx too), checked before dask parses it."""
-    m = _ADDRESS.fullmatch(text.strip())
-    if not m or not 1 <= int(m.group(3)) <= 65535:
-        raise argparse.ArgumentTypeError(f"expected an address such as tcp://HOST:8786 (port 1..65535), "
-                                         f"got {text[:80]!r}")
-    return text.strip()

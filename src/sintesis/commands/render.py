@@ -23,7 +23,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ._args import finite, scheduler_address, size
+from ._args import finite, size
 
 WATCH_HELP = """\
 --watch: render once, then watch the scene file and every file it reads (its
@@ -70,7 +70,7 @@ def add_parser(sub) -> None:
                    help="image sequences: skip frames whose files are already complete")
     a.add_argument("--workers", type=int, metavar="N",
                    help="spread the frames over N worker processes on this machine (dask LocalCluster)")
-    a.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address,
+    a.add_argument("--scheduler", metavar="ADDRESS",
                    help="send the frames to a running dask cluster, e.g. tcp://HOST:8786 (its workers need not "
                         "see this machine's files: the scene's files go to them, the frames come back)")
     a.add_argument("--progress", action="store_true",
