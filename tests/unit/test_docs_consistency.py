@@ -144,6 +144,7 @@ def test_the_version_lives_in_one_place():
 def test_extras_are_consistent():
     with open(ROOT / "pyproject.toml", "rb") as f:
         extras = tomllib.load(f)["project"]["optional-dependencies"]
-    assert set(extras["all"][0].split("[")[1].rstrip("]").split(",")) == {"viewer", "video", "distributed"}
+    assert set(extras["all"][0].split("[")[1].rstrip("]").split(",")) == {"viewer", "video", "distributed", "cpu"}
+    assert [re.split(r"[<>=]", d)[0] for d in extras["cpu"]] == ["opencv-python-headless"]  # imaging's cpu backend
     names = {re.split(r"[<>=\[;]", d)[0].lower() for d in extras["docs"]}
     assert {"mkdocs", "mkdocs-material", "mkdocstrings", "nbclient", "ipykernel", "nbformat", "build"} <= names
