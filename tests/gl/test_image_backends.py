@@ -18,13 +18,14 @@ RNG = np.random.default_rng(21)
 WRAPS = ["clamp", "repeat", "mirror"]
 SCIPY_MODE = {"clamp": "nearest", "repeat": "wrap", "mirror": "reflect"}
 GAUSS = np.exp(-np.linspace(-2, 2, 5) ** 2)
+GAUSS15 = np.exp(-np.linspace(-2, 2, 15) ** 2)
 KERNELS = {
     "5x5 gaussian (rank 1)": np.outer(GAUSS, GAUSS) / GAUSS.sum() ** 2,
     "7x5 random": RNG.normal(size=(7, 5)) / 5,
     "4x2 even": RNG.normal(size=(4, 2)) / 3,
     "1x5 row": np.array([[1, -2, 3, -2, 1]]) / 3,
     "3x3 rank 1, negative": np.outer([1, 2, 1], [-1, 0, 1]) / 4,
-    "15x15 gaussian": np.outer(*2 * [np.exp(-np.linspace(-2, 2, 15) ** 2)]) / np.exp(-np.linspace(-2, 2, 15) ** 2).sum() ** 2,
+    "15x15 gaussian": np.outer(GAUSS15, GAUSS15) / GAUSS15.sum() ** 2,
     "29x3 taller than the image": RNG.random((29, 3)) / 40,
 }
 PRESETS = ["blur", "sharpen", "edges"]
@@ -66,7 +67,8 @@ EFFECTS = {
     "grey chain": lambda *im, **kw: imaging.chain(*im, ["grayscale", ("grayscale", (0.5, 0.3, 0.4)), "negative",
                                                         ("convolve", "sharpen", "repeat"), ("brightness", 0.8),
                                                         ("convolve", np.ones((2, 3)) / 6, "mirror")], **kw),
-    "grey then flip": lambda *im, **kw: imaging.chain(*im, ["grayscale", ("convolve", "edges"), ("flip", "both")], **kw),
+    "grey then flip": lambda *im, **kw: imaging.chain(*im, ["grayscale", ("convolve", "edges"), ("flip", "both")],
+                                                      **kw),
 }
 
 
@@ -180,7 +182,8 @@ def test_auto_keeps_gl_on_a_hardware_gpu(monkeypatch):
 
 @pytest.mark.parametrize("renderer, software", [
     ("llvmpipe (LLVM 15.0.6, 256 bits)", True), ("softpipe", True), ("Mesa X11 swrast", True),
-    ("Google SwiftShader", True), ("ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero)), SwiftShader driver)", True),
+    ("Google SwiftShader", True),
+    ("ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero)), SwiftShader driver)", True),
     ("NVIDIA H100 80GB HBM3/PCIe/SSE2", False), ("AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 17.0.6)", False),
     ("Mesa Intel(R) UHD Graphics 620 (KBL GT2)", False),
 ])
