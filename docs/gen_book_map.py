@@ -48,6 +48,8 @@ SPEC_SECTIONS = {
 # SPEC IDs that go beyond the book: a row of their own.
 BEYOND = {
     "C1.6": ("beyond-notebooks", 1, "Notebooks: scenes, frames and images shown inline in Jupyter"),
+    "C13.8": ("beyond-mesh-files", 2, "Mesh files bring their materials, textures and node hierarchy "
+                                     "(OBJ+MTL, glTF/GLB)"),
     "C13.6": ("beyond-live-reload", 1, "Live reload: the viewer and render --watch reload on save, errors shown, "
                                        "the last good picture kept"),
 }
