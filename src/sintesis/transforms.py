@@ -10,6 +10,7 @@ matrix is (3, 3)); matrices are transposed once, at upload to GL.
 from __future__ import annotations
 
 import math
+from array import array as _array
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -78,21 +79,37 @@ def rotate(angle: float, axis: ArrayLike) -> np.ndarray:
     its smallest component, swapping the other two and negating one. It equals
     the usual axis–angle (Rodrigues) rotation.
     """
-    d = _vec3(axis, "rotate axis")
-    n = np.linalg.norm(d)
-    if n == 0.0:
+    x, y, z = _vec3(axis, "rotate axis").tolist()
+    if x == 0.0 and y == 0.0 and z == 0.0:
         raise ParameterError("rotate: the axis must not be the zero vector")
-    d = d / n
-    k = int(np.argmin(np.abs(d)))
-    i, j = [x for x in range(3) if x != k]
-    e = np.zeros(3)
+    m = np.eye(4, dtype=np.float32)
+    m[:3, :3] = _rotation3(float(angle), x, y, z)
+    return m
+
+
+def _rotation3(angle: float, x: float, y: float, z: float) -> list[list[float]]:
+    """The 3×3 of :func:`rotate` in Python floats, for a finite non-zero axis (x, y, z).
+
+    Computed as :func:`rotate` documents, ``Rᵀ · R_x(φ) · R`` written out:
+    ``d_p d_q + (c e_p + s f_p) e_q + (c f_p − s e_p) f_q`` with c, s rounded
+    to float32 as :func:`rotate_x` rounds them, and each entry rounded to
+    float32 as the matrix :func:`rotate` returns. No numpy call: the scene
+    loader composes thousands of these (``scene/node.py``).
+    """
+    n = math.sqrt(x * x + y * y + z * z)
+    d = (x / n, y / n, z / n)
+    k = min(range(3), key=lambda q: abs(d[q]))  # the smallest component (the first of equals, as np.argmin)
+    i, j = [q for q in range(3) if q != k]
+    e = [0.0, 0.0, 0.0]
     e[i], e[j] = -d[j], d[i]
-    e /= np.linalg.norm(e)
-    f = np.cross(d, e)
-    basis = np.eye(4)
-    basis[0, :3], basis[1, :3], basis[2, :3] = d, e, f
-    r = basis.T @ rotate_x(angle).astype(np.float64) @ basis
-    return r.astype(np.float32)
+    ne = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
+    e = [e[0] / ne, e[1] / ne, e[2] / ne]
+    f = (d[1] * e[2] - d[2] * e[1], d[2] * e[0] - d[0] * e[2], d[0] * e[1] - d[1] * e[0])
+    c, s = _array("f", (math.cos(angle), math.sin(angle))).tolist()
+    u = [c * e[p] + s * f[p] for p in range(3)]
+    w = [c * f[p] - s * e[p] for p in range(3)]
+    flat = _array("f", [d[p] * d[q] + u[p] * e[q] + w[p] * f[q] for p in range(3) for q in range(3)]).tolist()
+    return [flat[0:3], flat[3:6], flat[6:9]]
 
 
 def rotate_axis_angle(angle: float, axis: ArrayLike) -> np.ndarray:

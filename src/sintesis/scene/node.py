@@ -9,6 +9,8 @@ evaluated each frame. The list multiplies left to right, as the book writes
 
 from __future__ import annotations
 
+import math
+from array import array as _array
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
@@ -63,10 +65,57 @@ def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
 
 
 def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.ndarray:
-    m = np.eye(4, dtype=np.float64)
+    """The product of the operations' matrices, left to right, as float32.
+
+    Each operation's matrix is :func:`op_matrix`'s (rounded to float32) and the
+    product is taken in float64, as ``m @ op_matrix(...)`` would; translate,
+    scale and the rotations are applied to the product in Python floats
+    instead (only the entries they change), so that a scene file's thousands
+    of transforms cost no numpy call per operation. Anything else (``matrix``,
+    a wrong argument count, a zero axis) goes through :func:`op_matrix` and
+    its errors.
+    """
+    m = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
     for op, args in ops:
-        m = m @ op_matrix(op, args, env)
-    return m.astype(np.float32)
+        a = _args(op, args, env)
+        n = len(a)
+        r = None
+        if op == "translate" and n == 3:
+            t0, t1, t2 = _array("f", a).tolist()
+            for row in m:
+                row[3] += row[0] * t0 + row[1] * t1 + row[2] * t2
+            continue
+        if op == "scale" and n in (1, 3):
+            s0, s1, s2 = _array("f", a * 3 if n == 1 else a).tolist()
+            for row in m:
+                row[0] *= s0
+                row[1] *= s1
+                row[2] *= s2
+            continue
+        if op == "rotate" and n == 4 and (a[1] != 0.0 or a[2] != 0.0 or a[3] != 0.0):
+            r = T._rotation3(math.radians(a[0]), a[1], a[2], a[3])
+        elif op in _AXES and n == 1:
+            c, s = _array("f", (math.cos(math.radians(a[0])), math.sin(math.radians(a[0])))).tolist()
+            r = _AXES[op](c, s)
+        if r is None:  # the general product (and op_matrix's checks and errors)
+            o = op_matrix(op, args, env).astype(np.float64).tolist()
+            m = [[sum(row[k] * o[k][j] for k in range(4)) for j in range(4)] for row in m]
+            continue
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = r
+        for row in m:
+            x, y, z = row[0], row[1], row[2]
+            row[0] = x * r00 + y * r10 + z * r20
+            row[1] = x * r01 + y * r11 + z * r21
+            row[2] = x * r02 + y * r12 + z * r22
+    return np.array(m, dtype=np.float32)
+
+
+# The 3×3 of rotate_x, rotate_y, rotate_z (eqs 3.6–3.8) from c = cos, s = sin (already float32-rounded).
+_AXES = {
+    "rotate_x": lambda c, s: ((1.0, 0.0, 0.0), (0.0, c, -s), (0.0, s, c)),
+    "rotate_y": lambda c, s: ((c, 0.0, s), (0.0, 1.0, 0.0), (-s, 0.0, c)),
+    "rotate_z": lambda c, s: ((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0)),
+}
 
 
 @dataclass(eq=False)
