@@ -19,6 +19,7 @@ from ..limits import limit
 from ..geometry.io import load_mesh
 from ..geometry.mesh import Mesh
 from ..geometry.primitives import PRIMITIVES, make_primitive
+from . import tomltext
 from .camera import Camera
 from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
@@ -136,8 +137,8 @@ def read_toml(path: Path) -> dict:
     except UnicodeDecodeError:
         raise SceneError(f"{path}: not a UTF-8 text file") from None
     try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
+        return tomltext.loads(text)
+    except tomltext.TOMLError as exc:
         raise SceneError(f"{path}: not valid TOML: {exc}") from None
 
 
@@ -215,6 +216,8 @@ class _Builder:
         self.doc, self.path, self.allow_outside = doc, path, allow_outside
         self.base = path.parent.resolve() if path.name != "<scene>" else Path.cwd()
         self.meshes: dict[Any, Mesh] = {}
+        self.materials: dict[tuple, Material] = {}  # by _material_key
+        self.limits = {k: limit(k) for k in ("OBJECTS", "DEPTH")}  # read once, not once an object
         self.where = ""
         self.count = 0
         self.files: list[Path] = []  # every file the scene reads (meshes, images, GLSL): what a watcher watches
@@ -361,6 +364,16 @@ class _Builder:
         self.where = ""
 
     def material(self, o: ObjectSection) -> Material:
+        """The object's material; objects that describe it alike get copies of one material made once."""
+        key = _material_key(o)
+        if key is None:
+            return self._material(o)
+        made = self.materials.get(key)
+        if made is None:
+            made = self.materials[key] = self._material(o)
+        return made._copy()
+
+    def _material(self, o: ObjectSection) -> Material:
         ref = o.material
         section: MaterialSection | None = None
         if isinstance(ref, str):
@@ -468,9 +481,9 @@ class _Builder:
 
     def node(self, o: ObjectSection, where: str) -> Node:
         self.count += 1
-        if self.count > limit("OBJECTS"):
+        if self.count > self.limits["OBJECTS"]:
             raise SceneError(f"{self.path}: more than {limit('OBJECTS')} objects (SINTESIS_MAX_OBJECTS)")
-        if where.count("children") >= limit("DEPTH"):
+        if where.count("children") >= self.limits["DEPTH"]:
             raise SceneError(f"{self.path}: {where[:60]}…: children nested deeper than {limit('DEPTH')}")
         self.where = f"{where}: "
         mesh = self.mesh(o.mesh)
@@ -493,8 +506,8 @@ class _Builder:
         ops = [(k, v) for op in o.transform for k, v in op.items()]
         children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)]
         self.where = f"{where}: "
-        return Node(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
-                    visible=o.visible, pickable=o.pickable, program=program)
+        return Node._create(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
+                            visible=o.visible, pickable=o.pickable, program=program)
 
     def _technique(self, load, value):
         """Run a section's converter or check; its errors become one line naming the file and the key."""
@@ -507,6 +520,30 @@ class _Builder:
         if key not in self.meshes:
             self.meshes[key] = make()
         return self.meshes[key]
+
+
+_MATERIAL_FIELDS = ("base", "color", "ka", "kd", "ks", "shininess", "alpha", "shading")
+
+
+def _tuples(v):
+    return tuple(v) if isinstance(v, list) else v
+
+
+def _material_key(o: ObjectSection) -> tuple | None:
+    """Everything :meth:`_Builder.material` reads from an object, as a key; None when it reads files
+    (textures) or techniques' sections, whose values are the object's own."""
+    f = o.__dict__  # the validated fields (read as a dict: a key per object, thousands of objects)
+    if f["texture"] is not None or f["texcoords"] is not None or isinstance(f["alpha"], str):
+        return None
+    for k in OBJECT_SECTIONS:
+        if f.get(k) is not None:
+            return None
+    ref = f["material"]
+    if isinstance(ref, MaterialSection):
+        m = ref.__dict__
+        ref = tuple(_tuples(m[k]) for k in _MATERIAL_FIELDS)
+    return (ref, tuple(f["color"]), f["shading"], f["alpha"], f["blend"], f["double_sided"], f["vertex_colors"],
+            _tuples(f["wireframe"]))
 
 
 def inline_mesh(spec: Mapping[str, Any]) -> Mesh:

@@ -7,13 +7,14 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
 
 from ..errors import ParameterError
-from .revision import Tracked, TrackedDict
+from .revision import Tracked, TrackedDict, TrackedList, advance
 from .sections import OBJECT_SECTIONS, convert_features
 
 SHADINGS = ("unlit", "flat", "gouraud", "phong")
@@ -42,6 +43,11 @@ _ALIASES = {"esmeralda": "emerald", "obsidiana": "obsidian", "perla": "pearl", "
 
 
 def _rgb(v, name: str) -> tuple[float, float, float]:
+    t = type(v)
+    if (t is tuple or t is list) and 3 <= len(v) <= 4:  # the common case, without numpy
+        x = v[:3]
+        if all(type(c) is float or type(c) is int for c in v) and all(math.isfinite(c) for c in v):
+            return (float(x[0]), float(x[1]), float(x[2]))
     a = np.asarray(v, dtype=np.float64).reshape(-1)
     if a.size == 1:
         a = np.repeat(a, 3)
@@ -105,16 +111,39 @@ class Material(Tracked):
     def with_(self, **changes) -> "Material":
         return replace(self, **changes)
 
+    def _copy(self) -> "Material":
+        """An equal material with its own ``textures`` list and ``features`` dict, made without checking
+        the values again (they were checked when this one was made): what the scene loader gives each of
+        the objects that share a material description."""
+        new = object.__new__(type(self))
+        d = new.__dict__
+        d.update(self.__dict__)
+        d["textures"] = TrackedList(self.textures)
+        d["features"] = Features(self.features)
+        advance()  # a new material, as creating one always advances the revision
+        return new
+
     @classmethod
     def named(cls, name: str, **overrides) -> "Material":
         """One of the 12 materials of Table 5.1, shininess = α·128 (Errata)."""
         key = _ALIASES.get(name.lower(), name.lower())
         if key not in _TABLE_5_1:
             raise ParameterError(f"unknown material {name!r}: expected one of {', '.join(MATERIAL_NAMES)}")
-        ka, kd, ks, frac = _TABLE_5_1[key]
-        values = dict(color=kd, ka=ka, kd=kd, ks=ks, shininess=frac * 128.0, shading="phong", name=key)
+        if not overrides and cls is Material:  # made and checked once; each call gets its own copy
+            if key not in _NAMED:
+                _NAMED[key] = cls(**_table_values(key))
+            return _NAMED[key]._copy()
+        values = _table_values(key)
         values.update(overrides)
         return cls(**values)
+
+
+def _table_values(key: str) -> dict[str, Any]:
+    ka, kd, ks, frac = _TABLE_5_1[key]
+    return dict(color=kd, ka=ka, kd=kd, ks=ks, shininess=frac * 128.0, shading="phong", name=key)
+
+
+_NAMED: dict[str, Material] = {}
 
 
 MATERIAL_NAMES = tuple(_TABLE_5_1)

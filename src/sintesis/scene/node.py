@@ -30,7 +30,8 @@ IDENTITY.flags.writeable = False
 
 def _args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
     seq = list(args) if isinstance(args, (list, tuple, np.ndarray)) else [args]
-    return [value(a, env) for a in seq]
+    # A finite float is its own value (a - a is 0 only for finite numbers); the rest goes through value().
+    return [a if type(a) is float and a - a == 0.0 else value(a, env) for a in seq]
 
 
 def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:

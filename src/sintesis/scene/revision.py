@@ -16,9 +16,11 @@ Assign a new value instead.
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 _counter = [0]
+_DEFAULTS: dict[type, list] = {}  # Tracked._create: each dataclass's fields and defaults
 
 
 def current() -> int:
@@ -43,6 +45,26 @@ class Tracked:
         for k in _CACHES:
             state.pop(k, None)
         return state
+
+    @classmethod
+    def _create(cls, **values: Any):
+        """What ``cls(**values)`` makes, the other fields at their defaults, with one revision step instead
+        of one per field: for classes without ``__post_init__`` (the loader makes a node per object)."""
+        defaults = _DEFAULTS.get(cls)
+        if defaults is None:
+            defaults = _DEFAULTS[cls] = [(f.name, f.default, f.default_factory) for f in dataclasses.fields(cls)]
+        obj = object.__new__(cls)
+        d = obj.__dict__
+        for name, default, factory in defaults:
+            value = values[name] if name in values else default if factory is dataclasses.MISSING else factory()
+            if name in _CONTAINERS:
+                if isinstance(value, list) and not isinstance(value, TrackedList):
+                    value = TrackedList(value)
+                elif isinstance(value, dict) and not isinstance(value, TrackedDict):
+                    value = TrackedDict(value)
+            d[name] = value
+        _counter[0] += 1
+        return obj
 
     def __setattr__(self, name: str, value: Any) -> None:
         if name[0] != "_":
