@@ -8,7 +8,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
 import numpy as np
@@ -109,7 +109,15 @@ class Material(Tracked):
         return self.shading != "unlit"
 
     def with_(self, **changes) -> "Material":
-        return replace(self, **changes)
+        """A copy with some fields changed, checked as a new material is (as ``dataclasses.replace``)."""
+        unknown = set(changes) - _FIELDS
+        if unknown or type(self) is not Material:
+            return replace(self, **changes)  # its TypeError names an unknown field
+        new = self._copy()
+        for k, v in changes.items():
+            setattr(new, k, v)
+        new.__post_init__()
+        return new
 
     def _copy(self) -> "Material":
         """An equal material with its own ``textures`` list and ``features`` dict, made without checking
@@ -144,6 +152,7 @@ def _table_values(key: str) -> dict[str, Any]:
 
 
 _NAMED: dict[str, Material] = {}
+_FIELDS = frozenset(f.name for f in fields(Material))
 
 
 MATERIAL_NAMES = tuple(_TABLE_5_1)

@@ -132,7 +132,7 @@ class TextureSection(_Strict):
 class _ObjectBase(_Strict):
     name: str = ""
     mesh: Union[str, dict[str, Any], None] = None
-    color: Color = [1.0, 1.0, 1.0]
+    color: Color = Field(default_factory=lambda: [1.0, 1.0, 1.0])  # a factory: no deep copy per object
     material: Union[str, MaterialSection, None] = None
     shading: Optional[Literal["unlit", "flat", "gouraud", "phong"]] = None
     alpha: Optional[Union[Annotated[float, Field(ge=0, le=1)], str]] = None  # or an expression (fades, C12.1)
@@ -143,8 +143,8 @@ class _ObjectBase(_Strict):
     wireframe: Union[bool, Color] = False
     texture: Union[str, TextureSection, list[Union[str, TextureSection]], None] = None
     texcoords: Optional[Literal["mesh", "planar", "spherical", "cylindrical"]] = None
-    transform: list[dict[str, Any]] = []
-    children: list["ObjectSection"] = []  # ObjectSection: this class with the technique keys added below
+    transform: list[dict[str, Any]] = Field(default_factory=list)
+    children: list["ObjectSection"] = Field(default_factory=list)  # ObjectSection: this class with the technique keys added below
     visible: Union[bool, str] = True
     pickable: bool = True
     program: Optional[str] = None  # a [programs.NAME] of the scene, or "book:listing-5.2"
@@ -161,7 +161,10 @@ class _ObjectBase(_Strict):
     @field_validator("transform")
     @classmethod
     def _ops(cls, v):
-        from .node import OPS
+        global _OPS
+        if _OPS is None:
+            from .node import OPS as _OPS  # imported once, not once an object
+        OPS = _OPS
         for i, op in enumerate(v):
             if len(op) != 1:
                 raise ValueError(f"transform[{i}] must be a table with exactly one of {', '.join(OPS)}")
@@ -169,6 +172,9 @@ class _ObjectBase(_Strict):
             if k not in OPS:
                 raise ValueError(f"transform[{i}]: unknown operation {k!r} (expected one of {', '.join(OPS)})")
         return v
+
+
+_OPS: tuple[str, ...] | None = None
 
 
 def _section_fields(place: str) -> dict[str, Any]:
