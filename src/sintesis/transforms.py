@@ -97,19 +97,25 @@ def _rotation3(angle: float, x: float, y: float, z: float) -> list[list[float]]:
     loader composes thousands of these (``scene/node.py``).
     """
     n = math.sqrt(x * x + y * y + z * z)
-    d = (x / n, y / n, z / n)
-    k = min(range(3), key=lambda q: abs(d[q]))  # the smallest component (the first of equals, as np.argmin)
-    i, j = [q for q in range(3) if q != k]
-    e = [0.0, 0.0, 0.0]
-    e[i], e[j] = -d[j], d[i]
-    ne = math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
-    e = [e[0] / ne, e[1] / ne, e[2] / ne]
-    f = (d[1] * e[2] - d[2] * e[1], d[2] * e[0] - d[0] * e[2], d[0] * e[1] - d[1] * e[0])
+    d0, d1, d2 = x / n, y / n, z / n
+    a0, a1, a2 = abs(d0), abs(d1), abs(d2)
+    # e: zero the smallest component of d (the first of equals, as np.argmin), swap the other two, negate one
+    if a0 <= a1 and a0 <= a2:
+        e0, e1, e2 = 0.0, -d2, d1
+    elif a1 <= a2:
+        e0, e1, e2 = -d2, 0.0, d0
+    else:
+        e0, e1, e2 = -d1, d0, 0.0
+    ne = math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+    e0, e1, e2 = e0 / ne, e1 / ne, e2 / ne
+    f0, f1, f2 = d1 * e2 - d2 * e1, d2 * e0 - d0 * e2, d0 * e1 - d1 * e0
     c, s = _array("f", (math.cos(angle), math.sin(angle))).tolist()
-    u = [c * e[p] + s * f[p] for p in range(3)]
-    w = [c * f[p] - s * e[p] for p in range(3)]
-    flat = _array("f", [d[p] * d[q] + u[p] * e[q] + w[p] * f[q] for p in range(3) for q in range(3)]).tolist()
-    return [flat[0:3], flat[3:6], flat[6:9]]
+    u0, u1, u2 = c * e0 + s * f0, c * e1 + s * f1, c * e2 + s * f2
+    w0, w1, w2 = c * f0 - s * e0, c * f1 - s * e1, c * f2 - s * e2
+    r = _array("f", (d0 * d0 + u0 * e0 + w0 * f0, d0 * d1 + u0 * e1 + w0 * f1, d0 * d2 + u0 * e2 + w0 * f2,
+                     d1 * d0 + u1 * e0 + w1 * f0, d1 * d1 + u1 * e1 + w1 * f1, d1 * d2 + u1 * e2 + w1 * f2,
+                     d2 * d0 + u2 * e0 + w2 * f0, d2 * d1 + u2 * e1 + w2 * f1, d2 * d2 + u2 * e2 + w2 * f2)).tolist()
+    return [r[0:3], r[3:6], r[6:9]]
 
 
 def rotate_axis_angle(angle: float, axis: ArrayLike) -> np.ndarray:

@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from ..scene.gcpause import collector_paused
 from ..scene.revision import current as revision
 from ..scene.scene import DrawItem
 from .faces import face_state
@@ -99,6 +100,7 @@ class _Group:
 class _Plan:
     """How a list of items is drawn: its groups, computed once while the scene graph does not change."""
 
+    @collector_paused  # a plan of 10⁵ items: per-item keys, while millions of scene objects are alive
     def __init__(self, items: list[DrawItem], pre: np.ndarray | None):
         self.items, self.revision = items, revision()
         models = np.stack([it.model for it in items]).astype(np.float64)

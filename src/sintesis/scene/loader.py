@@ -21,6 +21,7 @@ from ..geometry.mesh import Mesh
 from ..geometry.primitives import PRIMITIVES, make_primitive
 from . import tomltext
 from .camera import Camera
+from .gcpause import collector_paused
 from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
 from .node import Node
@@ -177,6 +178,7 @@ def read_with_base(path: Path, allow_outside: bool = False, depth: int = 0, file
     return merge(read_with_base(base_path, allow_outside, depth + 1, files), raw)
 
 
+@collector_paused
 def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: bool = False) -> Scene:
     """Read, validate and build a scene file; ``overrides`` are ``NAME=VALUE`` strings."""
     path = Path(path)
@@ -188,6 +190,7 @@ def load_scene(path: str | Path, overrides: Iterable[str] = (), allow_outside: b
     return scene
 
 
+@collector_paused
 def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = False) -> Scene:
     """A :class:`Scene` from an already parsed scene-file table (as ``tomllib`` returns it); ``path`` names it in errors."""
     path = Path(path)

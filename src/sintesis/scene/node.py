@@ -59,8 +59,11 @@ def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:
 
 def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
     for _, args in ops:
-        seq = args if isinstance(args, (list, tuple)) else [args]
-        if any(isinstance(a, str) for a in seq):
+        if isinstance(args, (list, tuple)):
+            for a in args:
+                if isinstance(a, str):
+                    return True
+        elif isinstance(args, str):
             return True
     return False
 

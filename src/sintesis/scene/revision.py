@@ -7,7 +7,8 @@ it while :func:`current` has not moved. Assigning a field of a
 :class:`~sintesis.scene.node.Node`, a :class:`~sintesis.scene.material.Material`
 or a :class:`~sintesis.scene.scene.Scene`, creating one, or changing a
 ``Scene.nodes``, ``Node.children``, ``Material.textures`` or
-``Material.features`` container in place advances it.
+``Material.features`` container in place advances it (``Scene.files``, which no
+frame reads, does not).
 
 Not seen, as with :meth:`Node.local_matrix`'s cache: writing into a numpy
 array in place, or editing the operation list of a transform in place.
@@ -67,7 +68,7 @@ class Tracked:
         return obj
 
     def __setattr__(self, name: str, value: Any) -> None:
-        if name[0] != "_":
+        if name[0] != "_" and name not in _UNTRACKED:
             _counter[0] += 1
             if isinstance(value, list) and not isinstance(value, TrackedList) and name in _CONTAINERS:
                 value = TrackedList(value)
@@ -77,6 +78,9 @@ class Tracked:
 
 
 _CONTAINERS = frozenset({"nodes", "children", "textures", "features"})
+# Fields no frame reads: ``Scene.files`` lists the files a scene file read (for a watcher), so setting it
+# after the load's check of every expression does not throw away the flattening that check made.
+_UNTRACKED = frozenset({"files"})
 
 
 def _advancing(method):

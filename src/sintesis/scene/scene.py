@@ -18,6 +18,7 @@ from ..errors import SceneError
 from ..geometry.mesh import Mesh
 from ..transforms import transform_points
 from .camera import Camera
+from .gcpause import collector_paused
 from .light import Light
 from .material import Material
 from .node import Node
@@ -138,6 +139,7 @@ class Scene(Tracked):
                 return node
         raise SceneError(f"no object named {name!r} in the scene")
 
+    @collector_paused
     def collect(self, time: float = 0.0, overrides: Mapping[str, float] | None = None,
                 env: Mapping[str, float] | None = None) -> list[DrawItem]:
         """The draw items at these parameter values, in scene order.
