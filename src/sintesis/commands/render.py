@@ -93,10 +93,14 @@ def _probe_samples(requested: int | None) -> str | None:
 
 
 def _single(args) -> int:
+    import gc
     from ..images import write_image
     from ..render import Renderer
     from ..scene import load_scene
     scene = load_scene(args.scene, args.set, allow_outside=args.allow_outside)
+    # One frame and the process ends: the scene's objects live till then, so the cycle collector need not
+    # walk them again (10⁵ objects: seconds of full collections during the first frame; benchmark W8).
+    gc.freeze()
     w, h = args.size or scene.size
     with Renderer(w, h, scene.samples if args.samples is None else args.samples) as r:
         note("render", r.target.samples_note)  # fewer samples than asked: said, and the render goes on
