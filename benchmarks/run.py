@@ -2,7 +2,7 @@
 
 W1–W5 come from ``bench_render.py`` (sintesis, the raw-moderngl floor, pyrender,
 PyVista/VTK, each in its own process); W6 from ``bench_particles.py`` and W7 from
-``bench_image.py`` when those exist; then a profile of W2 through sintesis (where
+``bench_image.py`` when those exist; W8 (scene-load scaling) from ``bench_scene_load.py``; then a profile of W2 through sintesis (where
 its time per object goes). First frames go to ``benchmarks/out/`` with one
 side-by-side picture per workload, so a person can see that every contender
 drew the same thing.
@@ -32,7 +32,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import bench_render as br  # noqa: E402
 
-ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7"]
+ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7", "W8"]
 PACKAGES = ["numpy", "moderngl", "glcontext", "pyrender", "PyOpenGL", "trimesh", "pyvista", "vtk", "scipy",
             "opencv-python-headless", "pyinstrument"]
 
@@ -312,6 +312,10 @@ def main(argv: list[str] | None = None) -> int:
                                        ["--size", "256"] if args.quick else [],
                                        "convolution 5×5, 15×15 and a 3-effect chain, "
                                        + ("256×256 (quick)" if args.quick else "4096×4096 RGBA"))
+        if "W8" in only:
+            sections += module_section("W8: scene-load scaling", "bench_scene_load",
+                                       ["--counts", "1,100,1000", "--reps", "2", "--profile", "1000"] if args.quick
+                                       else [], "whole-process `sintesis render` of 1 to 10⁵ objects")
         if not args.no_profile and not args.quick and "W2" in only:
             sections += profile_section(data, args.out, frames=10)
     gl = next((r for r in results if r.get("contender") == "floor" and "gl_renderer" in r), {})
