@@ -2,7 +2,7 @@
 
 W1–W5 come from ``bench_render.py`` (sintesis, the raw-moderngl floor, pyrender,
 PyVista/VTK, each in its own process); W6 from ``bench_particles.py``, W7 from
-``bench_image.py`` when those exist, MESH from ``bench_mesh.py`` (big meshes against trimesh) and W10 (frames on dask workers) from ``bench_frames.py``; then a profile of W2 through sintesis (where
+``bench_image.py`` when those exist, W8 (scene-load scaling) from ``bench_scene_load.py``, MESH from ``bench_mesh.py`` (big meshes against trimesh) and W10 (frames on dask workers) from ``bench_frames.py``; then a profile of W2 through sintesis (where
 its time per object goes). First frames go to ``benchmarks/out/`` with one
 side-by-side picture per workload, so a person can see that every contender
 drew the same thing.
@@ -32,7 +32,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import bench_render as br  # noqa: E402
 
-ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7", "MESH", "W10"]
+ALL = ["W1", "W2", "W3", "W4", "W5", "W6", "W7", "W8", "MESH", "W10"]
 PACKAGES = ["numpy", "moderngl", "glcontext", "pyrender", "PyOpenGL", "trimesh", "pyvista", "vtk", "scipy",
             "opencv-python-headless", "pyinstrument"]
 
@@ -313,6 +313,10 @@ def main(argv: list[str] | None = None) -> int:
                                        "convolution 5×5, 15×15, a random 7×5 and a 3-effect chain, GL and cpu "
                                        "backends, scipy and OpenCV, "
                                        + ("256×256 (quick)" if args.quick else "2048² and 4096² RGBA"))
+        if "W8" in only:
+            sections += module_section("W8: scene-load scaling", "bench_scene_load",
+                                       ["--counts", "1,100,1000", "--reps", "2", "--profile", "1000"] if args.quick
+                                       else [], "whole-process `sintesis render` of 1 to 10⁵ objects")
         if "MESH" in only:
             sections += module_section("MESH: big meshes against trimesh", "bench_mesh",
                                        ["--reps", "1"] if args.quick else [],

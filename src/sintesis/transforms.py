@@ -11,6 +11,7 @@ matrix is (3, 3)); matrices are transposed once, at upload to GL.
 from __future__ import annotations
 
 import math
+from array import array as _array
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -100,21 +101,43 @@ def rotate(angle: float, axis: ArrayLike) -> np.ndarray:
     its smallest component, swapping the other two and negating one. It equals
     the usual axis–angle (Rodrigues) rotation.
     """
-    d = _vec3(axis, "rotate axis")
-    n = np.linalg.norm(d)
-    if n == 0.0:
+    x, y, z = _vec3(axis, "rotate axis").tolist()
+    if x == 0.0 and y == 0.0 and z == 0.0:
         raise ParameterError("rotate: the axis must not be the zero vector")
-    d = d / n
-    k = int(np.argmin(np.abs(d)))
-    i, j = [x for x in range(3) if x != k]
-    e = np.zeros(3)
-    e[i], e[j] = -d[j], d[i]
-    e /= np.linalg.norm(e)
-    f = np.cross(d, e)
-    basis = np.eye(4)
-    basis[0, :3], basis[1, :3], basis[2, :3] = d, e, f
-    r = basis.T @ rotate_x(angle).astype(np.float64) @ basis
-    return r.astype(np.float32)
+    m = np.eye(4, dtype=np.float32)
+    m[:3, :3] = _rotation3(float(angle), x, y, z)
+    return m
+
+
+def _rotation3(angle: float, x: float, y: float, z: float) -> list[list[float]]:
+    """The 3×3 of :func:`rotate` in Python floats, for a finite non-zero axis (x, y, z).
+
+    Computed as :func:`rotate` documents, ``Rᵀ · R_x(φ) · R`` written out:
+    ``d_p d_q + (c e_p + s f_p) e_q + (c f_p − s e_p) f_q`` with c, s rounded
+    to float32 as :func:`rotate_x` rounds them, and each entry rounded to
+    float32 as the matrix :func:`rotate` returns. No numpy call: the scene
+    loader composes thousands of these (``scene/node.py``).
+    """
+    n = math.sqrt(x * x + y * y + z * z)
+    d0, d1, d2 = x / n, y / n, z / n
+    a0, a1, a2 = abs(d0), abs(d1), abs(d2)
+    # e: zero the smallest component of d (the first of equals, as np.argmin), swap the other two, negate one
+    if a0 <= a1 and a0 <= a2:
+        e0, e1, e2 = 0.0, -d2, d1
+    elif a1 <= a2:
+        e0, e1, e2 = -d2, 0.0, d0
+    else:
+        e0, e1, e2 = -d1, d0, 0.0
+    ne = math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+    e0, e1, e2 = e0 / ne, e1 / ne, e2 / ne
+    f0, f1, f2 = d1 * e2 - d2 * e1, d2 * e0 - d0 * e2, d0 * e1 - d1 * e0
+    c, s = _array("f", (math.cos(angle), math.sin(angle))).tolist()
+    u0, u1, u2 = c * e0 + s * f0, c * e1 + s * f1, c * e2 + s * f2
+    w0, w1, w2 = c * f0 - s * e0, c * f1 - s * e1, c * f2 - s * e2
+    r = _array("f", (d0 * d0 + u0 * e0 + w0 * f0, d0 * d1 + u0 * e1 + w0 * f1, d0 * d2 + u0 * e2 + w0 * f2,
+                     d1 * d0 + u1 * e0 + w1 * f0, d1 * d1 + u1 * e1 + w1 * f1, d1 * d2 + u1 * e2 + w1 * f2,
+                     d2 * d0 + u2 * e0 + w2 * f0, d2 * d1 + u2 * e1 + w2 * f1, d2 * d2 + u2 * e2 + w2 * f2)).tolist()
+    return [r[0:3], r[3:6], r[6:9]]
 
 
 def rotate_axis_angle(angle: float, axis: ArrayLike) -> np.ndarray:

@@ -20,7 +20,9 @@ from ..limits import limit
 from ..geometry.io import load_mesh_file
 from ..geometry.mesh import Mesh
 from ..geometry.primitives import PRIMITIVES, make_primitive
+from . import tomltext
 from .camera import Camera
+from .gcpause import collector_paused
 from .light import Light
 from .material import MATERIAL_NAMES, Material, is_material_name
 from .nesting import check_document, check_nesting
@@ -227,8 +229,8 @@ def read_toml(path: Path) -> dict:
         raise SceneError(f"{path}: not a UTF-8 text file") from None
     dotted = check_nesting(text, str(path))  # before any parser recurses into it
     try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
+        doc = tomltext.loads(text)
+    except tomltext.TOMLError as exc:
         raise SceneError(f"{path}: not valid TOML: {exc}") from None
     except RecursionError:  # SINTESIS_MAX_NESTING raised past what the parser's stack holds
         raise SceneError(f"{path}: nested too deeply for the TOML parser (lower SINTESIS_MAX_NESTING)") from None
@@ -322,6 +324,7 @@ def override_strings(overrides: Any) -> list[str]:
     return items
 
 
+@collector_paused
 def load_scene(path: str | Path, overrides: Iterable[str] | Mapping[str, Any] | str = (),
                allow_outside: bool = False) -> Scene:
     """Read, validate and build a scene file.
@@ -341,6 +344,7 @@ def load_scene(path: str | Path, overrides: Iterable[str] | Mapping[str, Any] | 
     return scene
 
 
+@collector_paused
 def build_scene(raw: dict, path: Path | str = "<scene>", allow_outside: bool = False) -> Scene:
     """A :class:`Scene` from an already parsed scene-file table (as ``tomllib`` returns it); ``path`` names it in errors."""
     path = Path(path)
@@ -386,6 +390,8 @@ class _Builder:
         self.doc, self.path, self.allow_outside = doc, path, allow_outside
         self.base = path.parent.resolve() if path.name != "<scene>" else Path.cwd()
         self.meshes: dict[Any, Mesh] = {}
+        self.materials: dict[tuple, Material] = {}  # by _material_key
+        self.limits = {k: limit(k) for k in ("OBJECTS", "DEPTH")}  # read once, not once an object
         self.where = ""
         self.count = 0
         self.files: list[Path] = []  # every file the scene reads (meshes, images, GLSL): what a watcher watches
@@ -531,6 +537,17 @@ class _Builder:
         self.where = ""
 
     def material(self, o: ObjectSection, file_material: Material | None = None) -> Material:
+        """The object's material; objects that describe it alike get copies of one material made once
+        (an object drawn with its mesh file's own material is made on its own)."""
+        key = None if file_material is not None else _material_key(o)
+        if key is None:
+            return self._material(o, file_material)
+        made = self.materials.get(key)
+        if made is None:
+            made = self.materials[key] = self._material(o)
+        return made._copy()
+
+    def _material(self, o: ObjectSection, file_material: Material | None = None) -> Material:
         ref = o.material
         section: MaterialSection | None = None
         if isinstance(ref, str):
@@ -650,9 +667,9 @@ class _Builder:
 
     def node(self, o: ObjectSection, where: str) -> Node:
         self.count += 1
-        if self.count > limit("OBJECTS"):
+        if self.count > self.limits["OBJECTS"]:
             raise SceneError(f"{self.path}: more than {limit('OBJECTS')} objects (SINTESIS_MAX_OBJECTS)")
-        if where.count("children") >= limit("DEPTH"):
+        if where.count("children") >= self.limits["DEPTH"]:
             raise SceneError(f"{self.path}: {where[:60]}…: children nested deeper than {limit('DEPTH')}")
         self.where = f"{where}: "
         mesh = self.mesh(o.mesh)
@@ -679,8 +696,8 @@ class _Builder:
                 mat = material if o.material is not None else self.material(o, fm)
                 return self._surface(part_mesh, mat, o), mat
             children = part_nodes(self, o, mf, prepare, program) + children
-        return Node(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
-                    visible=o.visible, pickable=o.pickable, program=program)
+        return Node._create(name=o.name, mesh=mesh, material=material, transform=ops or None, children=children,
+                            visible=o.visible, pickable=o.pickable, program=program)
 
     def _surface(self, mesh: Mesh | None, material: Material, o: ObjectSection) -> Mesh | None:
         """The mesh as drawn: flat or smooth normals as the object asks, tangents for bump mapping."""
@@ -711,6 +728,30 @@ class _Builder:
         if key not in self.meshes:
             self.meshes[key] = make()
         return self.meshes[key]
+
+
+_MATERIAL_FIELDS = ("base", "color", "ka", "kd", "ks", "shininess", "alpha", "shading")
+
+
+def _tuples(v):
+    return tuple(v) if isinstance(v, list) else v
+
+
+def _material_key(o: ObjectSection) -> tuple | None:
+    """Everything :meth:`_Builder.material` reads from an object, as a key; None when it reads files
+    (textures) or techniques' sections, whose values are the object's own."""
+    f = o.__dict__  # the validated fields (read as a dict: a key per object, thousands of objects)
+    if f["texture"] is not None or f["texcoords"] is not None or isinstance(f["alpha"], str):
+        return None
+    for k in OBJECT_SECTIONS:
+        if f.get(k) is not None:
+            return None
+    ref = f["material"]
+    if isinstance(ref, MaterialSection):
+        m = ref.__dict__
+        ref = tuple(_tuples(m[k]) for k in _MATERIAL_FIELDS)
+    return (ref, tuple(f["color"]), f["shading"], f["alpha"], f["blend"], f["double_sided"], f["vertex_colors"],
+            _tuples(f["wireframe"]))
 
 
 def inline_mesh(spec: Mapping[str, Any]) -> Mesh:

@@ -17,14 +17,15 @@ installed).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+import math
+from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
 import numpy as np
 
 from ..errors import ParameterError
 from .arguments import checked_init
-from .revision import Tracked, TrackedDict
+from .revision import Tracked, TrackedDict, TrackedList, advance
 from .sections import OBJECT_SECTIONS, convert_features
 
 SHADINGS = ("unlit", "flat", "gouraud", "phong")
@@ -78,6 +79,11 @@ def color_name(text: str, what: str = "color") -> tuple[float, float, float]:
 def _rgb(v, name: str) -> tuple[float, float, float]:
     if isinstance(v, str):
         return color_name(v, name)
+    t = type(v)
+    if (t is tuple or t is list) and 3 <= len(v) <= 4:  # the common case, without numpy
+        x = v[:3]
+        if all(type(c) is float or type(c) is int for c in v) and all(math.isfinite(c) for c in v):
+            return (float(x[0]), float(x[1]), float(x[2]))
     try:
         a = np.asarray(v, dtype=np.float64).reshape(-1)
     except (TypeError, ValueError):
@@ -169,7 +175,7 @@ class Material(Tracked):
         As in a scene file's material table, a new ``color`` also sets ``kd`` and ``ka``
         (0.2·``color``) unless they are given too.
         """
-        unknown = set(changes) - set(self.__dataclass_fields__)
+        unknown = set(changes) - _FIELDS
         if unknown:
             raise ParameterError(f"Material.with_: unknown field {sorted(unknown)[0]!r}; expected one of "
                                  f"{', '.join(f for f in self.__dataclass_fields__)}")
@@ -177,7 +183,25 @@ class Material(Tracked):
             c = _rgb(changes["color"], "color")
             changes.setdefault("kd", c)
             changes.setdefault("ka", tuple(0.2 * x for x in c))
-        return replace(self, **changes)
+        if type(self) is not Material:
+            return replace(self, **changes)
+        new = self._copy()
+        for k, v in changes.items():
+            setattr(new, k, v)
+        new.__post_init__()
+        return new
+
+    def _copy(self) -> "Material":
+        """An equal material with its own ``textures`` list and ``features`` dict, made without checking
+        the values again (they were checked when this one was made): what the scene loader gives each of
+        the objects that share a material description."""
+        new = object.__new__(type(self))
+        d = new.__dict__
+        d.update(self.__dict__)
+        d["textures"] = TrackedList(self.textures)
+        d["features"] = Features(self.features)
+        advance()  # a new material, as creating one always advances the revision
+        return new
 
     @classmethod
     def named(cls, name: str, **overrides) -> "Material":
@@ -185,10 +209,22 @@ class Material(Tracked):
         key = _ALIASES.get(name.lower(), name.lower())
         if key not in _TABLE_5_1:
             raise ParameterError(f"unknown material {name!r}: expected one of {', '.join(MATERIAL_NAMES)}")
-        ka, kd, ks, frac = _TABLE_5_1[key]
-        values = dict(color=kd, ka=ka, kd=kd, ks=ks, shininess=frac * 128.0, shading="phong", name=key)
+        if not overrides and cls is Material:  # made and checked once; each call gets its own copy
+            if key not in _NAMED:
+                _NAMED[key] = cls(**_table_values(key))
+            return _NAMED[key]._copy()
+        values = _table_values(key)
         values.update(overrides)
         return cls(**values)
+
+
+def _table_values(key: str) -> dict[str, Any]:
+    ka, kd, ks, frac = _TABLE_5_1[key]
+    return dict(color=kd, ka=ka, kd=kd, ks=ks, shininess=frac * 128.0, shading="phong", name=key)
+
+
+_NAMED: dict[str, Material] = {}
+_FIELDS = frozenset(f.name for f in fields(Material))
 
 
 MATERIAL_NAMES = tuple(_TABLE_5_1)

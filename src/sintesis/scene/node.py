@@ -12,6 +12,8 @@ matrices, takes radians). The list multiplies left to right, as the book writes
 
 from __future__ import annotations
 
+import math
+from array import array as _array
 from dataclasses import dataclass, field
 from typing import Any, Iterator, Mapping, Sequence
 
@@ -87,18 +89,25 @@ IDENTITY.flags.writeable = False
 
 def _args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
     seq = list(args) if isinstance(args, (list, tuple, np.ndarray)) else [args]
-    return [value(a, env) for a in seq]
+    # A finite float is its own value (a - a is 0 only for finite numbers); the rest goes through value().
+    return [a if type(a) is float and a - a == 0.0 else value(a, env) for a in seq]
 
 
-def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:  # noqa: C901
-    """One transform operation's matrix. Angles in degrees, as in scene files."""
+def _checked_args(op: str, args: Any, env: Mapping[str, float]) -> list[float]:
+    """An operation's numbers at ``env``: an expression that fails, or a value beyond float32, names the operation."""
     try:
         a = _args(op, args, env)
     except SceneError as exc:  # an expression that fails: name the operation it belongs to
         raise SceneError(f"transform.{op}: {exc}") from None
-    big = max((abs(x) for x in a), default=0.0)
-    if big > FLOAT32_MAX:  # a matrix holds float32: 1e300 would become inf (with numpy's overflow warning)
-        raise SceneError(f"transform.{op}: {big:g} is beyond the float32 range (±{FLOAT32_MAX:.3g})")
+    for x in a:
+        if not -FLOAT32_MAX <= x <= FLOAT32_MAX:  # a matrix holds float32: 1e300 would become inf
+            raise SceneError(f"transform.{op}: {abs(x):g} is beyond the float32 range (±{FLOAT32_MAX:.3g})")
+    return a
+
+
+def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:  # noqa: C901
+    """One transform operation's matrix. Angles in degrees, as in scene files."""
+    a = _checked_args(op, args, env)
     if op == "translate" and len(a) == 3:
         return T.translate(a)
     if op == "scale" and len(a) in (1, 3):
@@ -121,19 +130,59 @@ def op_matrix(op: str, args: Any, env: Mapping[str, float]) -> np.ndarray:  # no
 
 def _has_expression(ops: Sequence[tuple[str, Any]]) -> bool:
     for _, args in ops:
-        seq = args if isinstance(args, (list, tuple)) else [args]
-        if any(isinstance(a, str) for a in seq):
+        if isinstance(args, (list, tuple)):
+            for a in args:
+                if isinstance(a, str):
+                    return True
+        elif isinstance(args, str):
             return True
     return False
 
 
 def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.ndarray:
-    """The product of an operation list's matrices, left to right, at these parameter values."""
-    m = np.eye(4, dtype=np.float64)
-    with np.errstate(over="ignore", invalid="ignore"):
-        for op, args in ops:
-            m = m @ op_matrix(op, args, env)
-    return checked_float32(m, "transform")
+    """The product of the operations' matrices, left to right, as float32.
+
+    Each operation's matrix is :func:`op_matrix`'s (rounded to float32) and the
+    product is taken in float64, as ``m @ op_matrix(...)`` would; translate,
+    scale and the rotations are applied to the product in Python floats
+    instead (only the entries they change), so that a scene file's thousands
+    of transforms cost no numpy call per operation. Anything else (``matrix``,
+    a wrong argument count, a zero axis) goes through :func:`op_matrix` and
+    its errors. A product beyond float32's range is a :class:`SceneError`.
+    """
+    m = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+    for op, args in ops:
+        a = _checked_args(op, args, env)
+        n = len(a)
+        r = None
+        if op == "translate" and n == 3:
+            t0, t1, t2 = _array("f", a).tolist()
+            for row in m:
+                row[3] += row[0] * t0 + row[1] * t1 + row[2] * t2
+            continue
+        if op == "scale" and n in (1, 3):
+            s0, s1, s2 = _array("f", a * 3 if n == 1 else a).tolist()
+            for row in m:
+                row[0] *= s0
+                row[1] *= s1
+                row[2] *= s2
+            continue
+        if op == "rotate" and n == 4 and (a[1] != 0.0 or a[2] != 0.0 or a[3] != 0.0):
+            r = T._rotation3(math.radians(a[0]), a[1], a[2], a[3])
+        elif op in _AXES and n == 1:
+            c, s = _array("f", (math.cos(math.radians(a[0])), math.sin(math.radians(a[0])))).tolist()
+            r = _AXES[op](c, s)
+        if r is None:  # the general product (and op_matrix's checks and errors)
+            o = op_matrix(op, args, env).astype(np.float64).tolist()
+            m = [[sum(row[k] * o[k][j] for k in range(4)) for j in range(4)] for row in m]
+            continue
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = r
+        for row in m:
+            x, y, z = row[0], row[1], row[2]
+            row[0] = x * r00 + y * r10 + z * r20
+            row[1] = x * r01 + y * r11 + z * r21
+            row[2] = x * r02 + y * r12 + z * r22
+    return checked_float32(np.array(m, dtype=np.float64), "transform")
 
 
 def checked_float32(m: np.ndarray, what: str) -> np.ndarray:
@@ -141,6 +190,14 @@ def checked_float32(m: np.ndarray, what: str) -> np.ndarray:
     if not np.all(np.isfinite(m)) or np.abs(m).max() > FLOAT32_MAX:
         raise SceneError(f"{what}: the matrix overflows the float32 range (±{FLOAT32_MAX:.3g})")
     return m.astype(np.float32)
+
+
+# The 3×3 of rotate_x, rotate_y, rotate_z (eqs 3.6–3.8) from c = cos, s = sin (already float32-rounded).
+_AXES = {
+    "rotate_x": lambda c, s: ((1.0, 0.0, 0.0), (0.0, c, -s), (0.0, s, c)),
+    "rotate_y": lambda c, s: ((c, 0.0, s), (0.0, 1.0, 0.0), (-s, 0.0, c)),
+    "rotate_z": lambda c, s: ((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0)),
+}
 
 
 @checked_init

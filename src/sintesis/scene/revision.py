@@ -7,7 +7,8 @@ it while :func:`current` has not moved. Assigning a field of a
 :class:`~sintesis.scene.node.Node`, a :class:`~sintesis.scene.material.Material`
 or a :class:`~sintesis.scene.scene.Scene`, creating one, or changing a
 ``Scene.nodes``, ``Node.children``, ``Material.textures`` or
-``Material.features`` container in place advances it.
+``Material.features`` container in place advances it (``Scene.files``, which no
+frame reads, does not).
 
 Not seen, as with :meth:`Node.local_matrix`'s cache: writing into a numpy
 array in place, or editing the operation list of a transform in place.
@@ -16,9 +17,11 @@ Assign a new value instead.
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 _counter = [0]
+_DEFAULTS: dict[type, list] = {}  # Tracked._create: each dataclass's fields and defaults
 
 
 def current() -> int:
@@ -44,8 +47,28 @@ class Tracked:
             state.pop(k, None)
         return state
 
+    @classmethod
+    def _create(cls, **values: Any):
+        """What ``cls(**values)`` makes, the other fields at their defaults, with one revision step instead
+        of one per field: for classes without ``__post_init__`` (the loader makes a node per object)."""
+        defaults = _DEFAULTS.get(cls)
+        if defaults is None:
+            defaults = _DEFAULTS[cls] = [(f.name, f.default, f.default_factory) for f in dataclasses.fields(cls)]
+        obj = object.__new__(cls)
+        d = obj.__dict__
+        for name, default, factory in defaults:
+            value = values[name] if name in values else default if factory is dataclasses.MISSING else factory()
+            if name in _CONTAINERS:
+                if isinstance(value, list) and not isinstance(value, TrackedList):
+                    value = TrackedList(value)
+                elif isinstance(value, dict) and not isinstance(value, TrackedDict):
+                    value = TrackedDict(value)
+            d[name] = value
+        _counter[0] += 1
+        return obj
+
     def __setattr__(self, name: str, value: Any) -> None:
-        if name[0] != "_":
+        if name[0] != "_" and name not in _UNTRACKED:
             _counter[0] += 1
             if isinstance(value, list) and not isinstance(value, TrackedList) and name in _CONTAINERS:
                 value = TrackedList(value)
@@ -55,6 +78,9 @@ class Tracked:
 
 
 _CONTAINERS = frozenset({"nodes", "children", "textures", "features"})
+# Fields no frame reads: ``Scene.files`` lists the files a scene file read (for a watcher), so setting it
+# after the load's check of every expression does not throw away the flattening that check made.
+_UNTRACKED = frozenset({"files"})
 
 
 def _advancing(method):
