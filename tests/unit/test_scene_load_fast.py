@@ -17,6 +17,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sintesis.errors import SintesisError
+
 from sintesis.scene import loader, material as material_mod, node as node_mod, tomltext
 from sintesis.scene.material import Material
 from sintesis.scene.node import Node, op_matrix
@@ -212,8 +214,10 @@ def test_objects_with_one_description_get_their_own_material(tmp_path):
 
 def test_material_with_checks_like_replace():
     m = Material(shading="phong", color=(0.5, 0.5, 0.5))
-    assert m.with_(color=(1, 0, 0)) == dataclasses.replace(m, color=(1, 0, 0))
-    with pytest.raises(TypeError):
+    # as in a scene file's material table, a new colour sets kd and ka (0.2 · colour) too
+    assert m.with_(color=(1, 0, 0)) == dataclasses.replace(m, color=(1, 0, 0), kd=(1, 0, 0), ka=(0.2, 0, 0))
+    assert m.with_(shininess=20.0) == dataclasses.replace(m, shininess=20.0)
+    with pytest.raises(SintesisError, match="unknown field 'colour'"):
         m.with_(colour=(1, 0, 0))
     with pytest.raises(Exception, match="colour of 3 numbers"):
         m.with_(ks=(1.0, float("nan"), 0.0))

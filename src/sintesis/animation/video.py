@@ -244,6 +244,8 @@ class VideoWriter:
         return self
 
     def append(self, image: np.ndarray) -> None:
+        """Add the next frame, an (H, W, 1|3|4) image (alpha dropped; odd sizes padded for H.264); every
+        frame has the first one's size."""
         a = np.asarray(image)
         if a.dtype != np.uint8:
             from ..images import to_uint8
