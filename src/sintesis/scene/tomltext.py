@@ -5,7 +5,8 @@ The standard library's ``tomllib`` is pure Python: a 10,000-object scene file
 ``benchmarks/bench_scene_load.py``). ``rtoml`` (a compiled parser, the Rust
 ``toml`` crate) reads the same text five to ten times faster, and refuses a
 document nested too deeply with an error instead of exhausting the stack;
-it is a dependency, and ``tomllib`` stays the fallback where it is missing.
+it is a dependency, and ``tomllib`` stays the fallback where it is missing and
+for the rare document nested deeper than rtoml's 80 inline levels.
 Measured on the 10⁵-object file, per object: tomllib about 130 µs, tomli
 (compiled) 60, pytomlpp 40, rtoml 33, toml-rs 21 (which overflows its stack
 on 10⁴ nested arrays, so it was not taken).
@@ -52,7 +53,10 @@ def loads(text: str) -> dict[str, Any]:
         try:
             return _rtoml.loads(text)
         except _rtoml.TomlParsingError as exc:
-            raise _from_rtoml(str(exc)) from None
+            if "recurse" not in str(exc):
+                raise _from_rtoml(str(exc)) from None
+            # rtoml stops at 80 nested inline values; the scene's own limit (SINTESIS_MAX_NESTING, checked
+            # on the text before this) is higher, so a document between the two is read by tomllib.
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
