@@ -225,9 +225,9 @@ def scale(image, factor: float, *, tile: int | None = None, backend: str | None 
     return _run([image], [Scale(factor)], tile, backend)
 
 
-def swirl(image, angle: float = 3.0, radius: float = 0.5, center: tuple[float, float] = (0.5, 0.5), *,
+def swirl(image, angle: float = 180.0, radius: float = 0.5, center: tuple[float, float] = (0.5, 0.5), *,
           tile: int | None = None, backend: str | None = None) -> np.ndarray:
-    """Figure 9.1: inside a circle (``radius`` × the shorter side) turn by angle·(1 − r/R)².
+    """Figure 9.1: inside a circle (``radius`` × the shorter side) turn by angle·(1 − r/R)², ``angle`` in degrees.
 
     ``center`` is a fraction of (width, height); the source of output pixel p
     is ``c + R(θ)(p − c)`` in image coordinates (x right, y down).

@@ -205,7 +205,7 @@ def test_without_opencv_auto_falls_back_to_gl_and_cpu_names_the_extra(monkeypatc
 def test_bad_backends_are_refused(monkeypatch):
     with pytest.raises(ParameterError, match="backend 'vulkan'"):
         imaging.negative(image(3), backend="vulkan")
-    with pytest.raises(ParameterError, match="swirl 3 has no cpu backend"):
+    with pytest.raises(ParameterError, match="swirl 180 has no cpu backend"):
         imaging.swirl(image(3), backend="cpu")
     monkeypatch.setenv("SINTESIS_IMAGE_BACKEND", "gpu")
     with pytest.raises(ParameterError, match="SINTESIS_IMAGE_BACKEND='gpu'"):

@@ -37,7 +37,7 @@ def cli(capsys, *args):
     (["convolve", "--kernel", "0,-1,0;-1,5,-1;0,-1,0"], lambda a, b: imaging.convolve(a, "sharpen")),
     (["flip", "--vertical"], lambda a, b: a[::-1]),
     (["scale", "--factor", "0.5"], lambda a, b: imaging.scale(a, 0.5)),
-    (["swirl", "--angle", "90", "--radius", "0.4"], lambda a, b: imaging.swirl(a, np.pi / 2, 0.4)),  # degrees
+    (["swirl", "--angle", "90", "--radius", "0.4"], lambda a, b: imaging.swirl(a, 90, 0.4)),  # degrees
     (["warp", "--grid", "8x8", "--function", "ripple"], lambda a, b: imaging.warp(a, "ripple", (8, 8))),
     (["fxaa"], lambda a, b: imaging.fxaa(a)),
 ])
@@ -67,8 +67,8 @@ def test_chain_swirl_angle_is_degrees(files, capsys, step):
     tmp, a, _ = files
     code, err = cli(capsys, "image", "chain", tmp / "a.png", "-o", tmp / "s.png", step)
     assert code == 0, err
-    np.testing.assert_array_equal(read_image(tmp / "s.png"), imaging.swirl(a, np.pi / 2, 0.4))
-    assert not np.array_equal(read_image(tmp / "s.png"), imaging.swirl(a, 90.0, 0.4))
+    np.testing.assert_array_equal(read_image(tmp / "s.png"), imaging.swirl(a, 90.0, 0.4))
+    assert not np.array_equal(read_image(tmp / "s.png"), imaging.swirl(a, np.pi / 2, 0.4))  # not radians
 
 
 def test_image_prints_one_summary_line(files, capsys):

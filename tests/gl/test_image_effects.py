@@ -134,7 +134,7 @@ def _swirl_reference(img, angle, radius, center):
 
 @pytest.mark.parametrize("angle, radius, center", [(3.0, 0.5, (0.5, 0.5)), (-1.5, 0.8, (0.3, 0.6))])
 def test_swirl_matches_numpy_mapping(photo, angle, radius, center):
-    out = imaging.swirl(photo, angle, radius, center)
+    out = imaging.swirl(photo, np.degrees(angle), radius, center)  # the reference turns by radians
     ref = _swirl_reference(photo, angle, radius, center)
     diff = np.abs(out.astype(np.float64) - ref)
     assert diff.max() <= 2 and diff.mean() < 0.4

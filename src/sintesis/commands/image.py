@@ -196,31 +196,6 @@ def _center(text: str) -> tuple[float, float]:
     return x, y
 
 
-def swirl_radians(steps: list[str]) -> list[str]:
-    """Chain steps with a swirl's angle, given in degrees on the command line, as the radians the pass takes.
-
-    ``swirl:90`` and ``swirl:angle=90:radius=0.4`` turn the middle by 90°; a value that is not a number is left
-    for the step's own message.
-    """
-    import math
-    out = []
-    for step in steps:
-        name, *values = step.split(":")
-        if name.strip() == "swirl":
-            for i, v in enumerate(values):
-                key, eq, val = v.partition("=")
-                if (eq and key.strip() == "angle") or (not eq and i == 0):
-                    try:
-                        rad = repr(math.radians(float(val if eq else v)))
-                    except ValueError:
-                        break
-                    values[i] = f"{key}={rad}" if eq else rad
-                    break
-            step = ":".join([name, *values])
-        out.append(step)
-    return out
-
-
 def _summary(output, image, what: str) -> None:
     """The one line a successful ``sintesis image`` prints: the file, its size, what was done."""
     h, w = image.shape[:2]
@@ -286,8 +261,6 @@ def run(args) -> int:
 
 def _effect(effect: str, img, args, tile):
     """One effect of one image: (the image, a few words for the summary line)."""
-    import math
-
     from .. import imaging
     from ..errors import ParameterError
     if effect == "brightness":
@@ -309,8 +282,7 @@ def _effect(effect: str, img, args, tile):
     if effect == "scale":
         return imaging.scale(img, args.factor, tile=tile, backend=args.backend), f"scaled ×{args.factor:g}"
     if effect == "swirl":
-        out = imaging.swirl(img, math.radians(args.angle), args.radius, _center(args.center), tile=tile,
-                            backend=args.backend)
+        out = imaging.swirl(img, args.angle, args.radius, _center(args.center), tile=tile, backend=args.backend)
         return out, f"swirl {args.angle:g}°"
     if effect == "warp":
         grid = imaging.parse_grid(args.grid) if args.grid else None
@@ -322,7 +294,7 @@ def _effect(effect: str, img, args, tile):
     if effect == "fxaa":
         return imaging.fxaa(img, tile=tile, backend=args.backend), "fxaa"
     if effect == "chain":
-        steps = swirl_radians(list(args.steps))
+        steps = list(args.steps)
         out = imaging.chain(img, steps, tile=tile, backend=args.backend)
         return out, f"{len(steps)} step{'s' if len(steps) != 1 else ''}"
     raise ParameterError(f"unknown effect {effect!r}")  # pragma: no cover - argparse offers only the above

@@ -11,6 +11,8 @@ their panels are magnified pixel by pixel, so they show what the filter did.
 
 from __future__ import annotations
 
+import math
+
 from functools import lru_cache
 
 import numpy as np
@@ -38,7 +40,7 @@ def _magnify(img: np.ndarray, k: int) -> np.ndarray:
 def figure_9_1() -> np.ndarray:
     from .. import imaging
     a = photo("astronaut", px(124))
-    return tile([a, imaging.swirl(a, 3.0, 0.5)], ["original", "swirl 3.0, r 0.5"])
+    return tile([a, imaging.swirl(a, math.degrees(3.0), 0.5)], ["original", "swirl 3.0, r 0.5"])
 
 
 @entry("figure-9.2", "Brightness, negative and greyscale (Figure 9.2, Listing 9.1)", spec=("C9.1",), chapter=9,
@@ -56,7 +58,7 @@ def figure_9_3() -> np.ndarray:
     from .. import imaging
     # As the book: the original of Figure 9.2 mixed with the swirl of Figure 9.1.
     a = photo("chelsea", px(124))
-    b = imaging.swirl(photo("astronaut", px(124)), 3.0, 0.5)
+    b = imaging.swirl(photo("astronaut", px(124)), math.degrees(3.0), 0.5)
     return tile([imaging.blend(a, b, 0.33), imaging.blend(a, b, 0.66)], ["(a) alpha = 0.33", "(b) alpha = 0.66"])
 
 
@@ -64,7 +66,7 @@ def figure_9_3() -> np.ndarray:
 def exercise_9_1() -> np.ndarray:
     from .. import imaging
     a = photo("coffee", px(82))
-    b = imaging.swirl(a, 1.5, 0.45)
+    b = imaging.swirl(a, math.degrees(1.5), 0.45)
     return tile([a, b, imaging.brightness(imaging.difference(a, b), 2.0)], ["a", "b: swirled", "|a - b| x 2"])
 
 
@@ -179,7 +181,7 @@ def listing_9_1_program() -> np.ndarray:
 def listing_9_2_program() -> np.ndarray:
     from .. import imaging
     a = photo("chelsea", px(108))
-    b = imaging.swirl(photo("astronaut", px(108)), 3.0, 0.5)  # the two images of Figure 9.3
+    b = imaging.swirl(photo("astronaut", px(108)), math.degrees(3.0), 0.5)  # the two images of Figure 9.3
     return tile([imaging.shader(a, "book:listing-9.2", b, alfa=0.33), imaging.blend(a, b, 0.33)],
                 ["book:listing-9.2", "built-in blend"])
 

@@ -112,10 +112,11 @@ class Swirl(Pass):
     """Figure 9.1: turn by ``angle · (1 − r / R)²`` inside a circle of radius R about ``center``.
 
     ``radius`` is a fraction of the shorter side, ``center`` a fraction of
-    (width, height) (default the middle); angles in radians.
+    (width, height) (default the middle); the angle in degrees, as every angle a user
+    gives outside :mod:`sintesis.transforms` (the shader takes radians).
     """
 
-    angle: float = 3.0
+    angle: float = 180.0
     radius: float = 0.5
     center: tuple[float, float] = (0.5, 0.5)
     name = "swirl"
@@ -145,7 +146,7 @@ class Swirl(Pass):
         c, r = self.pixels(size)
         set_sampling(src, "linear")
         fullscreen(gl, gl.program("swirl"), {"image": src}, out,
-                   {"size": size, "center": c, "radius": r, "angle": self.angle})
+                   {"size": size, "center": c, "radius": r, "angle": math.radians(self.angle)})
 
     def describe(self):
         return f"swirl {self.angle:g}"
