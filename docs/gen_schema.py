@@ -30,7 +30,7 @@ DESCRIPTIONS = {
     "SceneFile.params": "named parameters for expressions (`crane.turn = 30` or `{ value, min, max, step }`)",
     "SceneFile.views": "several viewports, each with its own camera (Exercise 4.2)",
     "SceneFile.lights": ("light sources (section 5.2); none: lit materials get a default white directional light "
-                         "from above, left of and behind the camera"),
+                         "from above, left of and behind the camera (`[render] default_light = false` turns it off)"),
     "SceneFile.materials": "named materials that objects can refer to",
     "SceneFile.objects": "the scene graph: objects with meshes, materials and transforms",
     "SceneFile.menu": "extra entries for the viewer's pop-up menu (section 10.2)",

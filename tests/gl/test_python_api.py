@@ -181,3 +181,13 @@ def test_render_times_must_be_finite_numbers(time):
     with Renderer(8, 8) as r:
         with pytest.raises(ParameterError, match="time must be a finite number"):
             r.render(Scene(), time=time)
+
+
+def test_a_scene_file_without_lights_gets_the_default_light_unless_render_default_light_is_false(tmp_path):
+    body = "[camera]\neye = [0, 0, 4]\n[[objects]]\nmesh = \"sphere\"\nmaterial = { kd = [1, 0, 0] }\n"
+    (tmp_path / "lit.toml").write_text(body)
+    (tmp_path / "dark.toml").write_text("[render]\ndefault_light = false\n" + body)
+    lit = render_scene(sintesis.load_scene(tmp_path / "lit.toml"), 96, 72)
+    dark = render_scene(sintesis.load_scene(tmp_path / "dark.toml"), 96, 72)
+    assert lit[36, 48, 0] > 100 and lit[36, 48, 1] < 40  # the default light on a red sphere
+    assert dark[36, 48, :3].max() <= 2  # the switch: no light at all, black as the equations say

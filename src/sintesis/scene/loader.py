@@ -450,7 +450,7 @@ class _Builder:
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
                       samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
                       output=d.render.output, source=self.path, menu=list(d.menu),
-                      transparency=d.render.transparency, files=self.files,
+                      transparency=d.render.transparency, files=self.files, default_light=d.render.default_light,
                       extras={k: getattr(d, k) for k in SCENE_SECTIONS if getattr(d, k, None)})
         # The techniques' sections as plain data (cube maps read now), then the checks that need the
         # whole scene (a mirror names a planar object).

@@ -40,6 +40,9 @@ class RenderSection(_Strict):
     post: list[Union[str, dict[str, Any]]] = []
     output: Literal["linear", "srgb"] = "linear"
     transparency: Literal["sorted", "weighted"] = "sorted"  # weighted: order-independent (passes/oit.py)
+    default_light: bool = Field(True, description="a scene with no [[lights]] is drawn with one white directional "
+                                                  "light from above, left of and behind the camera; false: no light "
+                                                  "at all (lit materials draw black)")
 
     @field_validator("size")
     @classmethod
