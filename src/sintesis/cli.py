@@ -104,9 +104,14 @@ def _terminate(signum, frame):
 def _catch_sigterm():
     """SIGTERM behaves as Ctrl-C (clean up, say "interrupted"; exit 143): the previous handler, or None."""
     try:
-        return signal.signal(signal.SIGTERM, _terminate)
+        previous = signal.signal(signal.SIGTERM, _terminate)
     except ValueError:  # not the main thread (an embedding program): the signal stays theirs
         return None
+    # The system calls a signal interrupts are restarted (SA_RESTART), not failed with EINTR: Mesa's shader
+    # compiler crashed on a SIGTERM that arrived while it ran. Python still raises at the next bytecode.
+    for signum in (signal.SIGTERM, signal.SIGINT):
+        signal.siginterrupt(signum, False)
+    return previous
 
 
 if __name__ == "__main__":
