@@ -300,18 +300,9 @@ def undocumented() -> list[str]:
 # --------------------------------------------------------------------------- the CLI reference
 
 def _cli_parsers():
-    import argparse
     os.environ["COLUMNS"] = "100"  # argparse wraps to the terminal: fix it so the page is the same everywhere
-    from sintesis.cli import build_parser
-    parser = build_parser()
-
-    def walk(p, name):
-        yield name, p
-        for a in p._actions:
-            if isinstance(a, argparse._SubParsersAction):
-                for sub, sp in a.choices.items():
-                    yield from walk(sp, f"{name} {sub}")
-    return list(walk(parser, "sintesis"))
+    from sintesis.cli import walk_parsers
+    return list(walk_parsers())
 
 
 def _cli_options(p) -> list[str]:

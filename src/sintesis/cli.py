@@ -33,6 +33,17 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+def walk_parsers(parser: argparse.ArgumentParser | None = None, name: str = "sintesis"):
+    """``(command line, parser)`` for ``parser`` (all of sintesis by default) and every subcommand below it,
+    in order: ``("sintesis", …), ("sintesis info", …), ("sintesis image brightness", …)``."""
+    parser = build_parser() if parser is None else parser
+    yield name, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub, sp in action.choices.items():
+                yield from walk_parsers(sp, f"{name} {sub}")
+
+
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     from .commands._args import examples
     parser = _Parser(prog="sintesis", description="Image synthesis and animation on the programmable OpenGL pipeline.",

@@ -289,17 +289,8 @@ def test_a_mesh_file_takes_set_and_refuses_frames(run_cli, tmp_path):
 # --------------------------------------------------------------------------- help
 
 def _parsers():
-    import argparse
-
-    from sintesis.cli import build_parser
-
-    def walk(p, name):
-        yield name, p
-        for a in p._actions:
-            if isinstance(a, argparse._SubParsersAction):
-                for sub, sp in a.choices.items():
-                    yield from walk(sp, f"{name} {sub}")
-    return list(walk(build_parser(), "sintesis"))[1:]
+    from sintesis.cli import walk_parsers
+    return list(walk_parsers())[1:]
 
 
 def test_every_subcommand_help_ends_with_example_command_lines(monkeypatch):
