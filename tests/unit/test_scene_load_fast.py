@@ -125,6 +125,7 @@ def reference_loader():
         mp.setattr(Node, "_create", classmethod(lambda cls, **values: cls(**values)))
         mp.setattr(node_mod, "ops_matrix", _plain_ops_matrix)
         mp.setattr(material_mod, "_NAMED", {})
+        mp.setattr(loader, "fill_static", lambda roots: 0)  # no batched matrices: each node's own product
         yield
     finally:
         mp.undo()
@@ -163,6 +164,56 @@ def test_fast_scene_equals_plain_scene(tmp_path):
     for i, j in zip(fi, pi):
         np.testing.assert_allclose(i.model, j.model, rtol=1e-6, atol=1e-6)
         assert i.material == j.material and i.id == j.id
+
+
+def _random_ops(rng):
+    def num():
+        k = rng.random()
+        if k < 0.1:
+            return int(rng.integers(-5, 6))
+        if k < 0.12:
+            return 0.0
+        if k < 0.13:
+            return float(rng.choice([1e38, -3e38, 1e20]))  # beyond float32 alone, or in a product
+        return float(rng.uniform(-400, 400))
+    ops = []
+    for op in rng.choice(["translate", "scale", "rotate", "rotate_x", "rotate_y", "rotate_z"], int(rng.integers(1, 6))):
+        r = rng.random()
+        if op == "translate":
+            args = [num() for _ in range(3)]
+        elif op == "scale":
+            args = num() if r < 0.5 else [num() for _ in range(3)]
+        elif op == "rotate":
+            args = [num()] + ([0.0, 0.0, 0.0] if r < 0.05 else [num() if r < 0.9 or k else 0.0 for k in range(3)])
+        else:
+            args = num() if r < 0.8 else [num()]
+        ops.append((str(op), args))
+    return ops
+
+
+def test_batched_static_matrices_are_ops_matrix_bit_for_bit():
+    from sintesis.scene.transform_batch import fill_static
+    rng = np.random.default_rng(11)
+    nodes = [Node._create(name=f"n{i}", transform=_random_ops(rng)) for i in range(4000)]
+    parent = Node._create(name="p", children=nodes[3000:])  # children are filled too
+    filled = fill_static(nodes[:3000] + [parent])
+    failing = 0
+    for n in nodes:
+        try:
+            ref = node_mod.ops_matrix(n.transform, {})
+        except SintesisError:
+            failing += 1
+            assert n._static is None  # left to ops_matrix, whose error it gives
+            with pytest.raises(SintesisError):
+                n.local_matrix({})
+            continue
+        assert n._static is not None and n._static[0] is n.transform
+        assert n._static[1].dtype == np.float32 and n._static[1].tobytes() == ref.tobytes()
+    assert filled == len(nodes) - failing and 20 < failing < 400
+    # expressions and matrix operations are not taken
+    e = Node._create(name="e", transform=[("translate", ["time", 0.0, 0.0])])
+    m = Node._create(name="m", transform=[("matrix", [float(i) for i in range(16)])])
+    assert fill_static([e, m]) == 0 and e._static is None and m._static is None
 
 
 def _glm_world(objs, parent, out, env):

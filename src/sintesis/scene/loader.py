@@ -29,6 +29,7 @@ from .nesting import check_document, check_nesting
 from .node import Node
 from .paths import is_file, resolve_reference
 from .scene import Param, Scene, View
+from .transform_batch import fill_static
 from .schema import CameraSection, MaterialSection, ObjectSection, SceneFile
 from .sections import OBJECT_SECTIONS, SCENE_SECTIONS, SECTIONS
 
@@ -446,6 +447,7 @@ class _Builder:
             self.where = ""  # the program's messages name it
             self.programs[name] = self._technique(lambda p, _r, n=name: self.program(n, p), ps)
         nodes = [self.node(o, f"objects[{i}]") for i, o in enumerate(d.objects)]
+        fill_static(nodes)  # every fixed transform at once (the same matrices local_matrix would make)
         scene = Scene(nodes=nodes, camera=camera, lights=lights, background=tuple(d.render.background[:3]),
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
                       samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
