@@ -392,6 +392,7 @@ class _Builder:
         self.base = path.parent.resolve() if path.name != "<scene>" else Path.cwd()
         self.meshes: dict[Any, Mesh] = {}
         self.materials: dict[tuple, Material] = {}  # by _material_key
+        self.bases: dict[tuple, Material] = {}  # the materials descriptions start from (never given out: with_ copies)
         self.limits = {k: limit(k) for k in ("OBJECTS", "DEPTH")}  # read once, not once an object
         self.where = ""
         self.count = 0
@@ -555,20 +556,20 @@ class _Builder:
         if isinstance(ref, str):
             if ref in self.doc.materials:
                 section = self.doc.materials[ref]
-                base = Material.named(section.base) if section.base else Material(color=tuple(o.color), shading="phong")
+                base = self._base(section.base, o.color, "phong")
             elif is_material_name(ref):
-                base = Material.named(ref)
+                base = self._base(ref)
             else:
                 own = ", ".join(self.doc.materials)
                 raise SceneError(f"{self.path}: {self.where}material: unknown material {ref!r}; expected one of "
                                  f"{', '.join(MATERIAL_NAMES)}{', ' + own if own else ''}")
         elif isinstance(ref, MaterialSection):
             section = ref
-            base = Material.named(ref.base) if ref.base else Material(color=tuple(o.color), shading="phong")
+            base = self._base(ref.base, o.color, "phong")
         elif file_material is not None:  # the mesh file's own material (scene/mesh_file_nodes.py)
             base = file_material
         else:
-            base = Material(color=tuple(o.color), shading="unlit")
+            base = self._base(None, o.color, "unlit")
         changes: dict[str, Any] = {}
         if section is not None:
             for k in ("color", "ka", "kd", "ks", "shininess", "alpha", "shading"):
@@ -617,6 +618,15 @@ class _Builder:
         if features:
             changes["features"] = features
         return base.with_(**changes)
+
+    def _base(self, name: str | None, color: Any = None, shading: str = "phong") -> Material:
+        """``Material.named(name)``, or ``Material(color=color, shading=shading)`` without a name: made once per
+        scene and shared, as what a description starts from is only read (``with_`` makes the object's own)."""
+        key = (name,) if name else (None, tuple(color), shading)
+        made = self.bases.get(key)
+        if made is None:
+            made = self.bases[key] = Material.named(name) if name else Material(color=tuple(color), shading=shading)
+        return made
 
     def texture(self, spec: dict):
         from ..textures import load_texture

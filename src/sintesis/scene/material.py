@@ -81,9 +81,12 @@ def _rgb(v, name: str) -> tuple[float, float, float]:
         return color_name(v, name)
     t = type(v)
     if (t is tuple or t is list) and 3 <= len(v) <= 4:  # the common case, without numpy
-        x = v[:3]
-        if all(type(c) is float or type(c) is int for c in v) and all(math.isfinite(c) for c in v):
-            return (float(x[0]), float(x[1]), float(x[2]))
+        for c in v:
+            tc = type(c)
+            if tc is not float and tc is not int or not math.isfinite(c):
+                break
+        else:
+            return (float(v[0]), float(v[1]), float(v[2]))
     try:
         a = np.asarray(v, dtype=np.float64).reshape(-1)
     except (TypeError, ValueError):
@@ -133,22 +136,26 @@ class Material(Tracked):
     name: str = ""
 
     def __post_init__(self):
-        if self.shading not in SHADINGS:
-            raise ParameterError(f"shading {self.shading!r}: expected one of {', '.join(SHADINGS)}")
+        # The checked values are written straight into the instance, with one revision step for them all
+        # (assigning each would advance it once a field: thousands of materials in a scene file).
+        d = self.__dict__
+        if d["shading"] not in SHADINGS:
+            raise ParameterError(f"shading {d['shading']!r}: expected one of {', '.join(SHADINGS)}")
         for k in ("alpha", "shininess"):
-            v = getattr(self, k)
+            v = d[k]
             if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
                 raise ParameterError(f"material {k}: expected a number, got {v!r}")
-        self.color = _rgb(self.color, "color")
-        self.ka = _rgb(self.ka, "ka") if self.ka is not None else tuple(0.2 * c for c in self.color)
-        self.kd = _rgb(self.kd, "kd") if self.kd is not None else self.color
-        self.ks = _rgb(self.ks, "ks")
-        if not 0.0 <= self.alpha <= 1.0:
-            raise ParameterError(f"alpha must be in [0, 1], got {self.alpha}")
-        if not 0.0 <= self.shininess <= 1e4:
-            raise ParameterError(f"shininess must be in [0, 10000], got {self.shininess}")
-        if self.wireframe is not None:
-            self.wireframe = _rgb(self.wireframe, "wireframe")
+        d["color"] = color = _rgb(d["color"], "color")
+        d["ka"] = _rgb(d["ka"], "ka") if d["ka"] is not None else tuple(0.2 * c for c in color)
+        d["kd"] = _rgb(d["kd"], "kd") if d["kd"] is not None else color
+        d["ks"] = _rgb(d["ks"], "ks")
+        advance()
+        if not 0.0 <= d["alpha"] <= 1.0:
+            raise ParameterError(f"alpha must be in [0, 1], got {d['alpha']}")
+        if not 0.0 <= d["shininess"] <= 1e4:
+            raise ParameterError(f"shininess must be in [0, 10000], got {d['shininess']}")
+        if d["wireframe"] is not None:
+            d["wireframe"] = _rgb(d["wireframe"], "wireframe")
 
     def __setattr__(self, name: str, value: Any) -> None:
         if name == "textures":
@@ -186,8 +193,12 @@ class Material(Tracked):
         if type(self) is not Material:
             return replace(self, **changes)
         new = self._copy()
+        d = new.__dict__
         for k, v in changes.items():
-            setattr(new, k, v)
+            if k in _CONVERTED:
+                setattr(new, k, v)  # converted on assignment (Material.__setattr__)
+            else:
+                d[k] = v  # checked by __post_init__, which advances the revision
         new.__post_init__()
         return new
 
@@ -225,6 +236,7 @@ def _table_values(key: str) -> dict[str, Any]:
 
 _NAMED: dict[str, Material] = {}
 _FIELDS = frozenset(f.name for f in fields(Material))
+_CONVERTED = frozenset({"textures", "features"})  # fields Material.__setattr__ converts
 
 
 MATERIAL_NAMES = tuple(_TABLE_5_1)
