@@ -284,3 +284,31 @@ def test_toml_error_is_one_line_with_file_and_place(tmp_path):
         loader.load_scene(path)
     msg = str(exc.value)
     assert "\n" not in msg and msg.startswith(f"{path}: not valid TOML: ") and msg.endswith("(at line 3, column 1)")
+
+
+def _objects_text(n: int, tail: str = "") -> str:
+    head = '[render]\nsize = [32, 24]\n\n[materials.m]\ncolor = [0.8, 0.5, 0.3]\n'
+    body = "".join(f'\n[[objects]]\nname = "o{i}"\nmesh = "cube"\ntransform = [{{ translate = [{i}, 0.5, -1] }}]\n'
+                   f'  [[objects.children]]\n  name = "c{i}"\n' for i in range(n))
+    return head + body + tail
+
+
+def test_pieces_parse_to_the_same_document(monkeypatch):
+    monkeypatch.setattr(tomltext, "CHUNK", 7)
+    monkeypatch.setattr(tomltext, "CHUNK_BYTES", 100)
+    text = _objects_text(50)
+    assert tomltext._pieces(text) is not None  # read in pieces
+    assert tomltext.loads(text) == tomllib.loads(text)
+    assert list(tomltext.loads(text)) == list(tomllib.loads(text))
+    # a table after the objects, or a multi-line string: the whole text at once, the same document
+    for tail in ('\n[camera]\neye = [1, 2, 3]\n', '\n[[objects]]\nname = """x"""\n'):
+        assert tomltext._pieces(_objects_text(50, tail)) is None
+        assert tomltext.loads(_objects_text(50, tail)) == tomllib.loads(_objects_text(50, tail))
+    # an error in a piece, or a table defined twice across pieces: the whole text's error and place
+    bad = _objects_text(50).replace('name = "o40"', 'name = "o40', 1)
+    with pytest.raises(tomltext.TOMLError) as err:
+        tomltext.loads(bad)
+    assert err.value.lineno == bad[:bad.index('name = "o40')].count("\n") + 1
+    twice = _objects_text(50, '\n[render]\nsize = [1, 1]\n')
+    with pytest.raises(tomltext.TOMLError):
+        tomltext.loads(twice)

@@ -46,6 +46,7 @@ def _scan(text: str) -> tuple[int, int]:
     """(deepest bracket nesting, most parts of one dotted key) of a TOML text, strings and comments removed."""
     bare = _STRINGS.sub(" ", text)
     steps = _STEP[np.frombuffer(bare.encode("utf-8", "replace"), dtype=np.uint8)]
+    steps = steps[steps != 0]  # the level changes only at a bracket: the running sum over those alone
     deepest = 0
     if steps.size:
         level = np.cumsum(steps, dtype=np.int64)
