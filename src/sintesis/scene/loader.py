@@ -755,13 +755,16 @@ def _material_key(o: ObjectSection) -> tuple | None:
     f = o.__dict__  # the validated fields (read as a dict: a key per object, thousands of objects)
     if f["texture"] is not None or f["texcoords"] is not None or isinstance(f["alpha"], str):
         return None
-    for k in OBJECT_SECTIONS:
-        if f.get(k) is not None:
+    for v in map(f.get, OBJECT_SECTIONS):
+        if v is not None:
             return None
     ref = f["material"]
     if isinstance(ref, MaterialSection):
         m = ref.__dict__
-        ref = tuple(_tuples(m[k]) for k in _MATERIAL_FIELDS)
+        c, ka, kd, ks = m["color"], m["ka"], m["kd"], m["ks"]  # _MATERIAL_FIELDS, written out
+        ref = (m["base"], tuple(c) if type(c) is list else c, tuple(ka) if type(ka) is list else ka,
+               tuple(kd) if type(kd) is list else kd, tuple(ks) if type(ks) is list else ks,
+               m["shininess"], m["alpha"], m["shading"])
     return (ref, tuple(f["color"]), f["shading"], f["alpha"], f["blend"], f["double_sided"], f["vertex_colors"],
             _tuples(f["wireframe"]))
 
