@@ -34,10 +34,11 @@ def material_key(m) -> tuple:
     only in them share an instanced draw, each instance with its own (:func:`phong_terms`).
     """
     terms = None if m.lit else (m.color, m.ka, m.kd, m.ks, m.shininess)
+    textures, features = m.textures, m.features
     return (m.shading, terms, m.alpha, m.blend, m.double_sided,
             m.vertex_colors, m.wireframe, tuple(id(t.get("texture", t)) if isinstance(t, dict) else id(t)
-                                                 for t in m.textures),
-            tuple((k, _feature_key(v)) for k, v in sorted(m.features.items())))
+                                                 for t in textures) if textures else (),
+            tuple((k, _feature_key(v)) for k, v in sorted(features.items())) if features else ())
 
 
 def phong_terms(m) -> tuple:

@@ -28,6 +28,7 @@ from .node import _AXES, Node
 
 _SHAPES = {("translate", 3), ("scale", 1), ("scale", 3), ("rotate", 4),
            ("rotate_x", 1), ("rotate_y", 1), ("rotate_z", 1)}
+_NUMBERS = frozenset({float, int})  # plain numbers (a bool is not one: ops_matrix refuses it)
 _DEG = math.pi / 180.0  # math.radians(x) is x · (π / 180)
 
 
@@ -52,36 +53,31 @@ def fill_static(roots: Iterable[Node]) -> int:
             continue
         shape = []
         values: list = []
-        for item in t:
-            if type(item) is not tuple or len(item) != 2:
-                break
-            op, args = item
-            ta = type(args)
-            if ta is list or ta is tuple:
-                n = len(args)
-                for a in args:
-                    if type(a) is not float and type(a) is not int:
-                        break
+        try:
+            for op, args in t:
+                if type(args) is list or type(args) is tuple:
+                    shape.append((op, len(args)))
+                    values.extend(args)
                 else:
-                    if (op, n) in _SHAPES:
-                        shape.append((op, n))
-                        values.extend(args)
-                        continue
-                break
-            if (ta is float or ta is int) and (op, 1) in _SHAPES:
-                shape.append((op, 1))
-                values.append(args)
-                continue
-            break
-        else:
-            key = tuple(shape)
-            g = groups.get(key)
-            if g is None:
-                g = groups[key] = ([], [])
-            g[0].append(node)
-            g[1].append(values)
+                    shape.append((op, 1))
+                    values.append(args)
+        except (TypeError, ValueError):  # not (op, args) pairs: ops_matrix says what is wrong
+            continue
+        key = tuple(shape)
+        g = groups.get(key)
+        if g is None:
+            g = groups[key] = ([], [])
+        g[0].append(node)
+        g[1].append(values)
     filled = 0
     for shape, (nodes, values) in groups.items():
+        if not all(s in _SHAPES for s in shape):
+            continue  # a matrix, a wrong count, an unknown operation: ops_matrix
+        if not {type(x) for v in values for x in v} <= _NUMBERS:  # an expression, a bool, …: those nodes left out
+            keep = [i for i, v in enumerate(values) if all(type(x) is float or type(x) is int for x in v)]
+            nodes, values = [nodes[i] for i in keep], [values[i] for i in keep]
+            if not nodes:
+                continue
         filled += _fill(shape, nodes, values)
     return filled
 
