@@ -312,3 +312,29 @@ def test_pieces_parse_to_the_same_document(monkeypatch):
     twice = _objects_text(50, '\n[render]\nsize = [1, 1]\n')
     with pytest.raises(tomltext.TOMLError):
         tomltext.loads(twice)
+
+
+def _regex_scan(text):
+    from sintesis.scene import nesting
+    bare = nesting._STRINGS.sub(" ", text)
+    steps = nesting._STEP[np.frombuffer(bare.encode("utf-8", "replace"), dtype=np.uint8)]
+    level = np.cumsum(steps, dtype=np.int64)
+    deepest = int((level - np.minimum(np.minimum.accumulate(level), 0)).max()) if steps.size else 0
+    parts = max((m.group().count(".") + 1 for m in nesting._DOTTED.finditer(bare)), default=1)
+    return deepest, parts
+
+
+def test_nesting_scan_by_numpy_equals_the_regular_expression():
+    from sintesis.scene import nesting
+    rng = np.random.default_rng(4)
+    tokens = ['\n# c"[', '\n  #{', '"', '[', ']', '{', '}', '\n', 'a', 'b.c', '.', ' ', '\t', 'x.y.z', '=', '1.5',
+              'é', "'", '#', '\\', '\r']
+    fast = 0
+    for _ in range(4000):
+        k = 14 if rng.random() < 0.7 else len(tokens)
+        text = "".join(tokens[i] for i in rng.integers(0, k, int(rng.integers(0, 50))))
+        fast += nesting._plain_strings(text) is not None
+        assert nesting._scan(text) == _regex_scan(text), repr(text)
+    assert fast > 1000
+    text = _objects_text(30).replace('name = "o3"', 'name = "[[[{{"', 1) + "\n# a comment \"[[\n"
+    assert nesting._plain_strings(text) is not None and nesting._scan(text) == _regex_scan(text) == (3, 1)

@@ -42,10 +42,58 @@ _STEP[[ord("["), ord("{")]] = 1
 _STEP[[ord("]"), ord("}")]] = -1
 
 
+_MAX_COMMENTS = 1000  # more '#' than this: the general scan
+
+
+def _plain_strings(text: str) -> tuple[str, np.ndarray] | None:
+    """The text with its strings blanked and its bytes, by numpy, where every string is a one-line ``"…"``.
+
+    Without ``'``, backslashes and triple quotes, and with ``#`` only on comment lines, the only strings are basic ones without escapes, so on
+    each line the quotes pair up; where every line has an even number of them, a byte is inside a string
+    when the count of quotes before it is odd. Each string becomes as many spaces as it has bytes (the
+    regular expression makes one space of it: the same for counting brackets and dotted keys). None when
+    the text is not of that kind.
+    """
+    if "'" in text or "\\" in text or '"""' in text:
+        return None
+    b = np.frombuffer(text.encode("utf-8", "replace"), dtype=np.uint8)
+    quote = b == 34
+    comment = None
+    if "#" in text:  # comments on lines of their own (a few): blanked first, their quotes not counted
+        hashes = np.flatnonzero(b == 35)
+        if hashes.size > _MAX_COMMENTS:
+            return None
+        comment = np.zeros(b.size, dtype=bool)
+        for p in hashes.tolist():
+            if comment[p]:
+                continue
+            start = text.rfind("\n", 0, p) + 1 if text.isascii() else -1
+            if start < 0 or text[start:p].strip(" \t"):
+                return None  # after a value on its line (or a non-ASCII text): the general scan
+            end = text.find("\n", p)
+            comment[p:end if end >= 0 else b.size] = True
+        quote &= ~comment
+    inside = np.bitwise_xor.accumulate(quote.view(np.uint8)).view(bool)
+    if inside[b == 10].any():
+        return None  # a line with an odd number of quotes (an unterminated string): the general scan
+    inside |= quote
+    if comment is not None:
+        inside |= comment
+    if not inside.any():
+        return text, b
+    blank = np.where(inside, np.uint8(32), b)
+    return blank.tobytes().decode("utf-8"), blank
+
+
 def _scan(text: str) -> tuple[int, int]:
     """(deepest bracket nesting, most parts of one dotted key) of a TOML text, strings and comments removed."""
-    bare = _STRINGS.sub(" ", text)
-    steps = _STEP[np.frombuffer(bare.encode("utf-8", "replace"), dtype=np.uint8)]
+    plain = _plain_strings(text)
+    if plain is not None:
+        bare, codes = plain
+    else:
+        bare = _STRINGS.sub(" ", text)
+        codes = np.frombuffer(bare.encode("utf-8", "replace"), dtype=np.uint8)
+    steps = _STEP[codes]
     steps = steps[steps != 0]  # the level changes only at a bracket: the running sum over those alone
     deepest = 0
     if steps.size:
