@@ -125,6 +125,7 @@ def reference_loader():
         mp.setattr(Node, "_create", classmethod(lambda cls, **values: cls(**values)))
         mp.setattr(node_mod, "ops_matrix", _plain_ops_matrix)
         mp.setattr(material_mod, "_NAMED", {})
+        mp.setattr(loader, "fill_static", lambda roots: 0)  # no batched matrices: each node's own product
         yield
     finally:
         mp.undo()
@@ -163,6 +164,56 @@ def test_fast_scene_equals_plain_scene(tmp_path):
     for i, j in zip(fi, pi):
         np.testing.assert_allclose(i.model, j.model, rtol=1e-6, atol=1e-6)
         assert i.material == j.material and i.id == j.id
+
+
+def _random_ops(rng):
+    def num():
+        k = rng.random()
+        if k < 0.1:
+            return int(rng.integers(-5, 6))
+        if k < 0.12:
+            return 0.0
+        if k < 0.13:
+            return float(rng.choice([1e38, -3e38, 1e20]))  # beyond float32 alone, or in a product
+        return float(rng.uniform(-400, 400))
+    ops = []
+    for op in rng.choice(["translate", "scale", "rotate", "rotate_x", "rotate_y", "rotate_z"], int(rng.integers(1, 6))):
+        r = rng.random()
+        if op == "translate":
+            args = [num() for _ in range(3)]
+        elif op == "scale":
+            args = num() if r < 0.5 else [num() for _ in range(3)]
+        elif op == "rotate":
+            args = [num()] + ([0.0, 0.0, 0.0] if r < 0.05 else [num() if r < 0.9 or k else 0.0 for k in range(3)])
+        else:
+            args = num() if r < 0.8 else [num()]
+        ops.append((str(op), args))
+    return ops
+
+
+def test_batched_static_matrices_are_ops_matrix_bit_for_bit():
+    from sintesis.scene.transform_batch import fill_static
+    rng = np.random.default_rng(11)
+    nodes = [Node._create(name=f"n{i}", transform=_random_ops(rng)) for i in range(4000)]
+    parent = Node._create(name="p", children=nodes[3000:])  # children are filled too
+    filled = fill_static(nodes[:3000] + [parent])
+    failing = 0
+    for n in nodes:
+        try:
+            ref = node_mod.ops_matrix(n.transform, {})
+        except SintesisError:
+            failing += 1
+            assert n._static is None  # left to ops_matrix, whose error it gives
+            with pytest.raises(SintesisError):
+                n.local_matrix({})
+            continue
+        assert n._static is not None and n._static[0] is n.transform
+        assert n._static[1].dtype == np.float32 and n._static[1].tobytes() == ref.tobytes()
+    assert filled == len(nodes) - failing and 20 < failing < 400
+    # expressions and matrix operations are not taken
+    e = Node._create(name="e", transform=[("translate", ["time", 0.0, 0.0])])
+    m = Node._create(name="m", transform=[("matrix", [float(i) for i in range(16)])])
+    assert fill_static([e, m]) == 0 and e._static is None and m._static is None
 
 
 def _glm_world(objs, parent, out, env):
@@ -233,3 +284,57 @@ def test_toml_error_is_one_line_with_file_and_place(tmp_path):
         loader.load_scene(path)
     msg = str(exc.value)
     assert "\n" not in msg and msg.startswith(f"{path}: not valid TOML: ") and msg.endswith("(at line 3, column 1)")
+
+
+def _objects_text(n: int, tail: str = "") -> str:
+    head = '[render]\nsize = [32, 24]\n\n[materials.m]\ncolor = [0.8, 0.5, 0.3]\n'
+    body = "".join(f'\n[[objects]]\nname = "o{i}"\nmesh = "cube"\ntransform = [{{ translate = [{i}, 0.5, -1] }}]\n'
+                   f'  [[objects.children]]\n  name = "c{i}"\n' for i in range(n))
+    return head + body + tail
+
+
+def test_pieces_parse_to_the_same_document(monkeypatch):
+    monkeypatch.setattr(tomltext, "CHUNK", 7)
+    monkeypatch.setattr(tomltext, "CHUNK_BYTES", 100)
+    text = _objects_text(50)
+    assert tomltext._pieces(text) is not None  # read in pieces
+    assert tomltext.loads(text) == tomllib.loads(text)
+    assert list(tomltext.loads(text)) == list(tomllib.loads(text))
+    # a table after the objects, or a multi-line string: the whole text at once, the same document
+    for tail in ('\n[camera]\neye = [1, 2, 3]\n', '\n[[objects]]\nname = """x"""\n'):
+        assert tomltext._pieces(_objects_text(50, tail)) is None
+        assert tomltext.loads(_objects_text(50, tail)) == tomllib.loads(_objects_text(50, tail))
+    # an error in a piece, or a table defined twice across pieces: the whole text's error and place
+    bad = _objects_text(50).replace('name = "o40"', 'name = "o40', 1)
+    with pytest.raises(tomltext.TOMLError) as err:
+        tomltext.loads(bad)
+    assert err.value.lineno == bad[:bad.index('name = "o40')].count("\n") + 1
+    twice = _objects_text(50, '\n[render]\nsize = [1, 1]\n')
+    with pytest.raises(tomltext.TOMLError):
+        tomltext.loads(twice)
+
+
+def _regex_scan(text):
+    from sintesis.scene import nesting
+    bare = nesting._STRINGS.sub(" ", text)
+    steps = nesting._STEP[np.frombuffer(bare.encode("utf-8", "replace"), dtype=np.uint8)]
+    level = np.cumsum(steps, dtype=np.int64)
+    deepest = int((level - np.minimum(np.minimum.accumulate(level), 0)).max()) if steps.size else 0
+    parts = max((m.group().count(".") + 1 for m in nesting._DOTTED.finditer(bare)), default=1)
+    return deepest, parts
+
+
+def test_nesting_scan_by_numpy_equals_the_regular_expression():
+    from sintesis.scene import nesting
+    rng = np.random.default_rng(4)
+    tokens = ['\n# c"[', '\n  #{', '"', '[', ']', '{', '}', '\n', 'a', 'b.c', '.', ' ', '\t', 'x.y.z', '=', '1.5',
+              'é', "'", '#', '\\', '\r']
+    fast = 0
+    for _ in range(4000):
+        k = 14 if rng.random() < 0.7 else len(tokens)
+        text = "".join(tokens[i] for i in rng.integers(0, k, int(rng.integers(0, 50))))
+        fast += nesting._plain_strings(text) is not None
+        assert nesting._scan(text) == _regex_scan(text), repr(text)
+    assert fast > 1000
+    text = _objects_text(30).replace('name = "o3"', 'name = "[[[{{"', 1) + "\n# a comment \"[[\n"
+    assert nesting._plain_strings(text) is not None and nesting._scan(text) == _regex_scan(text) == (3, 1)

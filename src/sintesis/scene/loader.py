@@ -29,6 +29,7 @@ from .nesting import check_document, check_nesting
 from .node import Node
 from .paths import is_file, resolve_reference
 from .scene import Param, Scene, View
+from .transform_batch import fill_static
 from .schema import CameraSection, MaterialSection, ObjectSection, SceneFile
 from .sections import OBJECT_SECTIONS, SCENE_SECTIONS, SECTIONS
 
@@ -391,6 +392,7 @@ class _Builder:
         self.base = path.parent.resolve() if path.name != "<scene>" else Path.cwd()
         self.meshes: dict[Any, Mesh] = {}
         self.materials: dict[tuple, Material] = {}  # by _material_key
+        self.bases: dict[tuple, Material] = {}  # the materials descriptions start from (never given out: with_ copies)
         self.limits = {k: limit(k) for k in ("OBJECTS", "DEPTH")}  # read once, not once an object
         self.where = ""
         self.count = 0
@@ -446,6 +448,7 @@ class _Builder:
             self.where = ""  # the program's messages name it
             self.programs[name] = self._technique(lambda p, _r, n=name: self.program(n, p), ps)
         nodes = [self.node(o, f"objects[{i}]") for i, o in enumerate(d.objects)]
+        fill_static(nodes)  # every fixed transform at once (the same matrices local_matrix would make)
         scene = Scene(nodes=nodes, camera=camera, lights=lights, background=tuple(d.render.background[:3]),
                       size=tuple(d.render.size), params=params, views=views, depth_test=d.render.depth_test,
                       samples=d.render.samples, fit=d.camera.fit, post=list(d.render.post),
@@ -553,20 +556,20 @@ class _Builder:
         if isinstance(ref, str):
             if ref in self.doc.materials:
                 section = self.doc.materials[ref]
-                base = Material.named(section.base) if section.base else Material(color=tuple(o.color), shading="phong")
+                base = self._base(section.base, o.color, "phong")
             elif is_material_name(ref):
-                base = Material.named(ref)
+                base = self._base(ref)
             else:
                 own = ", ".join(self.doc.materials)
                 raise SceneError(f"{self.path}: {self.where}material: unknown material {ref!r}; expected one of "
                                  f"{', '.join(MATERIAL_NAMES)}{', ' + own if own else ''}")
         elif isinstance(ref, MaterialSection):
             section = ref
-            base = Material.named(ref.base) if ref.base else Material(color=tuple(o.color), shading="phong")
+            base = self._base(ref.base, o.color, "phong")
         elif file_material is not None:  # the mesh file's own material (scene/mesh_file_nodes.py)
             base = file_material
         else:
-            base = Material(color=tuple(o.color), shading="unlit")
+            base = self._base(None, o.color, "unlit")
         changes: dict[str, Any] = {}
         if section is not None:
             for k in ("color", "ka", "kd", "ks", "shininess", "alpha", "shading"):
@@ -615,6 +618,15 @@ class _Builder:
         if features:
             changes["features"] = features
         return base.with_(**changes)
+
+    def _base(self, name: str | None, color: Any = None, shading: str = "phong") -> Material:
+        """``Material.named(name)``, or ``Material(color=color, shading=shading)`` without a name: made once per
+        scene and shared, as what a description starts from is only read (``with_`` makes the object's own)."""
+        key = (name,) if name else (None, tuple(color), shading)
+        made = self.bases.get(key)
+        if made is None:
+            made = self.bases[key] = Material.named(name) if name else Material(color=tuple(color), shading=shading)
+        return made
 
     def texture(self, spec: dict):
         from ..textures import load_texture
@@ -743,13 +755,16 @@ def _material_key(o: ObjectSection) -> tuple | None:
     f = o.__dict__  # the validated fields (read as a dict: a key per object, thousands of objects)
     if f["texture"] is not None or f["texcoords"] is not None or isinstance(f["alpha"], str):
         return None
-    for k in OBJECT_SECTIONS:
-        if f.get(k) is not None:
+    for v in map(f.get, OBJECT_SECTIONS):
+        if v is not None:
             return None
     ref = f["material"]
     if isinstance(ref, MaterialSection):
         m = ref.__dict__
-        ref = tuple(_tuples(m[k]) for k in _MATERIAL_FIELDS)
+        c, ka, kd, ks = m["color"], m["ka"], m["kd"], m["ks"]  # _MATERIAL_FIELDS, written out
+        ref = (m["base"], tuple(c) if type(c) is list else c, tuple(ka) if type(ka) is list else ka,
+               tuple(kd) if type(kd) is list else kd, tuple(ks) if type(ks) is list else ks,
+               m["shininess"], m["alpha"], m["shading"])
     return (ref, tuple(f["color"]), f["shading"], f["alpha"], f["blend"], f["double_sided"], f["vertex_colors"],
             _tuples(f["wireframe"]))
 
