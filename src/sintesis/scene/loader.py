@@ -684,8 +684,13 @@ class _Builder:
         if where.count("children") >= self.limits["DEPTH"]:
             raise SceneError(f"{self.path}: {where[:60]}…: children nested deeper than {limit('DEPTH')}")
         self.where = f"{where}: "
-        mesh = self.mesh(o.mesh)
-        mf = self.meshes.get(("file", repr(o.mesh))) if o.mesh is not None else None
+        spec = o.mesh
+        if spec is None:
+            mesh = mf = None
+        else:
+            key = repr(spec)  # what self.mesh keys it by: made once, a mesh shared by thousands of objects
+            mesh = self.meshes[key] if key in self.meshes else self.mesh(spec)
+            mf = self.meshes.get(("file", key))
         file_mat = None
         if mf is not None and mf.single and o.material is None:
             from .mesh_file_nodes import file_material  # the file's own material (and textures)

@@ -21,7 +21,7 @@ import dataclasses
 from typing import Any
 
 _counter = [0]
-_DEFAULTS: dict[type, list] = {}  # Tracked._create: each dataclass's fields and defaults
+_DEFAULTS: dict[type, tuple] = {}  # Tracked._create: each dataclass's fields and defaults
 
 
 def current() -> int:
@@ -51,19 +51,30 @@ class Tracked:
     def _create(cls, **values: Any):
         """What ``cls(**values)`` makes, the other fields at their defaults, with one revision step instead
         of one per field: for classes without ``__post_init__`` (the loader makes a node per object)."""
-        defaults = _DEFAULTS.get(cls)
-        if defaults is None:
-            defaults = _DEFAULTS[cls] = [(f.name, f.default, f.default_factory) for f in dataclasses.fields(cls)]
+        spec = _DEFAULTS.get(cls)
+        if spec is None:
+            fields = dataclasses.fields(cls)
+            # every field in order (so the instance's dict is ordered as cls(...) orders it), the
+            # factories' fields and the containers apart
+            template = {f.name: f.default for f in fields}
+            factories = [(f.name, f.default_factory) for f in fields if f.default_factory is not dataclasses.MISSING]
+            spec = _DEFAULTS[cls] = (template, factories, [f.name for f in fields if f.name in _CONTAINERS])
+        template, factories, containers = spec
         obj = object.__new__(cls)
         d = obj.__dict__
-        for name, default, factory in defaults:
-            value = values[name] if name in values else default if factory is dataclasses.MISSING else factory()
-            if name in _CONTAINERS:
-                if isinstance(value, list) and not isinstance(value, TrackedList):
-                    value = TrackedList(value)
-                elif isinstance(value, dict) and not isinstance(value, TrackedDict):
-                    value = TrackedDict(value)
-            d[name] = value
+        d.update(template)
+        for name, factory in factories:
+            if name not in values:
+                d[name] = factory()
+        for name, value in values.items():
+            if name in template:
+                d[name] = value
+        for name in containers:
+            value = d[name]
+            if isinstance(value, list) and not isinstance(value, TrackedList):
+                d[name] = TrackedList(value)
+            elif isinstance(value, dict) and not isinstance(value, TrackedDict):
+                d[name] = TrackedDict(value)
         _counter[0] += 1
         return obj
 
