@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import re
 import sys
+from itertools import chain
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
@@ -547,10 +548,12 @@ class _Builder:
             return self._material(o, file_material)
         made = self.materials.get(key)
         if made is None:
-            made = self.materials[key] = self._material(o)
+            made = self.materials[key] = self._material(o, plain=True)
         return made._copy()
 
-    def _material(self, o: ObjectSection, file_material: Material | None = None) -> Material:
+    def _material(self, o: ObjectSection, file_material: Material | None = None, plain: bool = False) -> Material:
+        # plain: the object has a material key (_material_key), so no textures, texture coordinates,
+        # techniques' sections or alpha expression; with a base without features there is nothing more to add.
         ref = o.material
         section: MaterialSection | None = None
         if isinstance(ref, str):
@@ -587,6 +590,8 @@ class _Builder:
         changes.update(blend=o.blend, double_sided=o.double_sided or base.double_sided, vertex_colors=o.vertex_colors)
         if o.wireframe is not False:
             changes["wireframe"] = (0.0, 0.0, 0.0) if o.wireframe is True else tuple(o.wireframe)
+        if plain and not base.features:
+            return base.with_(**changes)
         if o.texture is not None:
             texs = o.texture if isinstance(o.texture, list) else [o.texture]
             bound = []
@@ -702,7 +707,7 @@ class _Builder:
             program = self.object_program(o.program)
             if mesh is not None:
                 self._technique(lambda m, _r: program.check_mesh(m, "program: "), mesh)
-        ops = [(k, v) for op in o.transform for k, v in op.items()]
+        ops = list(chain.from_iterable(map(dict.items, o.transform)))  # [(op, args), …]: one key a table (validated)
         children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)]
         self.where = f"{where}: "
         if mf is not None and not mf.single:  # a file of several parts: child nodes named as in the file
@@ -729,7 +734,7 @@ class _Builder:
                                     lambda: mesh.with_smooth_normals(crease_angle=o.crease_angle))
             elif o.normals == "auto" and not mesh.has("normal"):
                 mesh = self._cached(("smooth", id(mesh)), lambda: mesh.with_smooth_normals())
-            if any(OBJECT_SECTIONS[k].needs_tangents for k in material.features if k in OBJECT_SECTIONS) and not mesh.has("tangent"):
+            if material.features and any(OBJECT_SECTIONS[k].needs_tangents for k in material.features if k in OBJECT_SECTIONS) and not mesh.has("tangent"):
                 base = mesh  # bump mapping (section 8.4) needs tangents from the texture coordinates
                 mesh = self._cached(("tangents", id(base)), lambda: self._technique(lambda m, _r: m.with_tangents(), base))
         return mesh
