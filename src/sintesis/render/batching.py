@@ -107,14 +107,14 @@ class _Plan:
         models = np.stack([it.model for it in items]).astype(np.float64)
         if pre is not None:
             models = np.asarray(pre, dtype=np.float64) @ models
-        dets = np.linalg.det(models[:, :3, :3])
+        mirrored_at = (np.linalg.det(models[:, :3, :3]) < 0).tolist()  # Python bools, not a numpy scalar an item
         groups: dict[tuple, list[int]] = defaultdict(list)
         keys: dict[int, tuple] = {}
         for i, it in enumerate(items):
             mk = keys.get(id(it.material))
             if mk is None:
                 mk = keys[id(it.material)] = material_key(it.material)
-            groups[(id(it.mesh), mk, bool(dets[i] < 0), id(it.node.program))].append(i)
+            groups[(id(it.mesh), mk, mirrored_at[i], id(it.node.program))].append(i)
         self.groups = []
         for (_, _, mirrored, _), idx in groups.items():
             # A reader's program has no instanced variant (its model matrix is a uniform): drawn one by one.

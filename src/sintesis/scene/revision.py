@@ -50,7 +50,8 @@ class Tracked:
     @classmethod
     def _create(cls, **values: Any):
         """What ``cls(**values)`` makes, the other fields at their defaults, with one revision step instead
-        of one per field: for classes without ``__post_init__`` (the loader makes a node per object)."""
+        of one per field: for classes without ``__post_init__`` (the loader makes a node per object).
+        ``values`` holds field names only."""
         spec = _DEFAULTS.get(cls)
         if spec is None:
             fields = dataclasses.fields(cls)
@@ -66,9 +67,7 @@ class Tracked:
         for name, factory in factories:
             if name not in values:
                 d[name] = factory()
-        for name, value in values.items():
-            if name in template:
-                d[name] = value
+        d.update(values)  # the fields given (the loader's own calls: field names only)
         for name in containers:
             value = d[name]
             if isinstance(value, list) and not isinstance(value, TrackedList):
