@@ -575,14 +575,16 @@ class _Builder:
             base = self._base(None, o.color, "unlit")
         changes: dict[str, Any] = {}
         if section is not None:
+            sd = section.__dict__  # the validated fields
             for k in ("color", "ka", "kd", "ks", "shininess", "alpha", "shading"):
-                v = getattr(section, k)
+                v = sd[k]
                 if v is not None:
                     changes[k] = tuple(v) if isinstance(v, list) else v
-            if section.color is not None and section.kd is None:
-                changes["kd"] = tuple(section.color)
-            if section.color is not None and section.ka is None:
-                changes["ka"] = tuple(0.2 * c for c in section.color)
+            color = sd["color"]
+            if color is not None and sd["kd"] is None:
+                changes["kd"] = tuple(color)
+            if color is not None and sd["ka"] is None:
+                changes["ka"] = tuple([0.2 * c for c in color])
         if o.shading is not None:
             changes["shading"] = o.shading
         if o.alpha is not None and not isinstance(o.alpha, str):  # an expression goes to animate.alpha below

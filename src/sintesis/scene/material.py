@@ -76,7 +76,14 @@ def color_name(text: str, what: str = "color") -> tuple[float, float, float]:
     return tuple(c / 255.0 for c in rgb[:3])
 
 
+_finite = math.isfinite
+
+
 def _rgb(v, name: str) -> tuple[float, float, float]:
+    if type(v) is tuple and len(v) == 3:  # already checked (a material's own values): kept as it is
+        x, y, z = v
+        if type(x) is float and type(y) is float and type(z) is float and _finite(x) and _finite(y) and _finite(z):
+            return v
     if isinstance(v, str):
         return color_name(v, name)
     t = type(v)
@@ -146,7 +153,7 @@ class Material(Tracked):
             if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
                 raise ParameterError(f"material {k}: expected a number, got {v!r}")
         d["color"] = color = _rgb(d["color"], "color")
-        d["ka"] = _rgb(d["ka"], "ka") if d["ka"] is not None else tuple(0.2 * c for c in color)
+        d["ka"] = _rgb(d["ka"], "ka") if d["ka"] is not None else tuple([0.2 * c for c in color])
         d["kd"] = _rgb(d["kd"], "kd") if d["kd"] is not None else color
         d["ks"] = _rgb(d["ks"], "ks")
         advance()
@@ -182,14 +189,15 @@ class Material(Tracked):
         As in a scene file's material table, a new ``color`` also sets ``kd`` and ``ka``
         (0.2·``color``) unless they are given too.
         """
-        unknown = set(changes) - _FIELDS
-        if unknown:
+        if not _FIELDS.issuperset(changes):
+            unknown = set(changes) - _FIELDS
             raise ParameterError(f"Material.with_: unknown field {sorted(unknown)[0]!r}; expected one of "
                                  f"{', '.join(f for f in self.__dataclass_fields__)}")
         if "color" in changes:
             c = _rgb(changes["color"], "color")
             changes.setdefault("kd", c)
-            changes.setdefault("ka", tuple(0.2 * x for x in c))
+            if "ka" not in changes:
+                changes["ka"] = tuple([0.2 * x for x in c])
         if type(self) is not Material:
             return replace(self, **changes)
         new = self._copy()
