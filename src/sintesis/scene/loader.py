@@ -690,7 +690,7 @@ class _Builder:
             raise SceneError(f"{self.path}: more than {limit('OBJECTS')} objects (SINTESIS_MAX_OBJECTS)")
         if where.count("children") >= self.limits["DEPTH"]:
             raise SceneError(f"{self.path}: {where[:60]}…: children nested deeper than {limit('DEPTH')}")
-        self.where = f"{where}: "
+        self.where = here = f"{where}: "
         spec = o.mesh
         if spec is None:
             mesh = mf = None
@@ -710,8 +710,8 @@ class _Builder:
             if mesh is not None:
                 self._technique(lambda m, _r: program.check_mesh(m, "program: "), mesh)
         ops = list(chain.from_iterable(map(dict.items, o.transform)))  # [(op, args), …]: one key a table (validated)
-        children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)]
-        self.where = f"{where}: "
+        children = [self.node(c, f"{where}.children[{i}]") for i, c in enumerate(o.children)] if o.children else []
+        self.where = here
         if mf is not None and not mf.single:  # a file of several parts: child nodes named as in the file
             from .mesh_file_nodes import part_nodes
 
