@@ -148,24 +148,21 @@ def atomic_path(path: str | Path, suffix: str | None = None) -> Iterator[Path]:
     :class:`OutputError` line, and nothing is left behind on failure.
     """
     target = check_output(path)
-    tmp_path: Path | None = None
+    named: list[Path] = []  # the temporary's name, known before the file exists
     try:
         try:
             target.parent.mkdir(parents=True, exist_ok=True)
             with signals_held():  # a Ctrl-C or SIGTERM now waits until the name is known, to be removed
-                fd, tmp = tempfile.mkstemp(prefix=temporary_prefix(target),
-                                           suffix=suffix or target.suffix or ".tmp", dir=target.parent)
-                tmp_path = Path(tmp)
-                os.close(fd)
+                tmp_path = _create_temporary(target, suffix or target.suffix or ".tmp", named)
         except OSError as exc:
             raise OutputError(f"{target}: cannot write: {cause(exc)}") from None
         yield tmp_path
         _commit(tmp_path, target)
     except OSError as exc:
-        _discard(tmp_path)
+        _discard(*named)
         raise OutputError(f"{target}: cannot write: {cause(exc)}") from None
     except BaseException:
-        _discard(tmp_path)
+        _discard(*named)
         raise
 
 
@@ -196,13 +193,36 @@ def _commit(tmp: Path, target: Path) -> None:
     os.replace(tmp, target)
 
 
-def _discard(tmp: Path | None) -> None:
-    if tmp is None:
-        return
-    try:
-        tmp.unlink(missing_ok=True)
-    except OSError:
-        pass
+def _create_temporary(target: Path, suffix: str, named: list[Path]) -> Path:
+    """A new empty file ``.NAME.XXXXXXXX.SUFFIX`` beside ``target``, made as mkstemp makes one (O_EXCL, 0600).
+
+    Each name is put in ``named`` before the file is made, so the caller can remove it even if a signal
+    interrupts at once: the mask of :func:`signals_held` holds a signal sent to this thread only, and one
+    the kernel gives to another thread (a driver's, an encoder's) still reaches Python's handler here.
+    """
+    prefix = temporary_prefix(target)
+    names = tempfile._get_candidate_names()
+    for _ in range(tempfile.TMP_MAX):
+        tmp = target.parent / f"{prefix}{next(names)}{suffix}"
+        named.append(tmp)
+        try:
+            fd = os.open(tmp, os.O_RDWR | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0), 0o600)
+        except FileExistsError:
+            named.pop()  # somebody else's file: not ours to remove
+            continue
+        os.close(fd)
+        return tmp
+    raise FileExistsError(errno.EEXIST, f"no free temporary name beside {target}")
+
+
+def _discard(*tmps: Path | None) -> None:
+    for tmp in tmps:
+        if tmp is None:
+            continue
+        try:
+            tmp.unlink(missing_ok=True)
+        except OSError:
+            pass
 
 
 def write_bytes(path: str | Path, data: bytes | bytearray | memoryview) -> Path:
