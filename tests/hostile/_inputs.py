@@ -3,6 +3,7 @@ nothing new in the output folder."""
 
 from __future__ import annotations
 
+import re
 import struct
 import warnings
 import zlib
@@ -44,6 +45,12 @@ def refused(run_cli, out: Path, *args, names: str | tuple[str, ...] = (), comman
     after = sorted(out.rglob("*")) if out.exists() else []
     assert after == before, f"files left in the output folder: {sorted(set(after) - set(before))}"
     return lines[0]
+
+
+def repeated_prefix(line: str) -> str | None:
+    """A part of an error line said twice in a row (``camera: camera far``), or None: each place once."""
+    m = re.search(r"(?<![\w.'])([\w.\[\]']+)(?::| ) \1\b", line)
+    return m.group(0) if m else None
 
 
 def png_header(width: int, height: int) -> bytes:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from ._inputs import refused, scene
+from ._inputs import refused, repeated_prefix, scene
 
 PROJECTION = 'projection = "perspective"\n'
 CASES = {  # arguments after the scene file → what the line must name
@@ -41,4 +41,5 @@ def test_malformed_arguments_are_one_line(case, tmp_path, out, run_cli):
     args, names = CASES[case]
     path = scene(tmp_path, text=scene(tmp_path).read_text().replace("[camera]\n", "[camera]\n" + PROJECTION))
     target = out / ("f_%04d.png" if any(a.startswith("--frames") for a in args) else "x.png")
-    refused(run_cli, out, path, *args, "-o", target, names=names)
+    line = refused(run_cli, out, path, *args, "-o", target, names=names)
+    assert repeated_prefix(line) is None, line

@@ -11,6 +11,8 @@ import io
 import numpy as np
 import pytest
 
+from sintesis.limits import limit
+
 from ._inputs import png_header, refused, scene
 
 
@@ -36,13 +38,16 @@ def no_decoding(monkeypatch):
 def test_texture_sizes_are_checked_from_the_header(size, words, tmp_path, out, run_cli, no_decoding):
     (tmp_path / "big.png").write_bytes(png_header(*size))
     path = scene(tmp_path, 'texture = "big.png"\n')
-    refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "big.png", words))
+    line = refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "big.png", words))
+    w, h = size
+    assert (f"{w * h:,} pixels" in line) if words.startswith("SINTESIS") else (f"{w}×{h}" in line), line
 
 
 def test_image_command_checks_the_header(tmp_path, out, run_cli, no_decoding):
     (tmp_path / "big.png").write_bytes(png_header(20000, 16384))
-    refused(run_cli, out, "negative", tmp_path / "big.png", "-o", out / "y.png", command="image",
-            names=("big.png", "SINTESIS_MAX_IMAGE_PIXELS"))
+    line = refused(run_cli, out, "negative", tmp_path / "big.png", "-o", out / "y.png", command="image",
+                   names=("big.png", "SINTESIS_MAX_IMAGE_PIXELS"))
+    assert f"{20000 * 16384:,} pixels" in line, line
 
 
 @pytest.mark.parametrize("side", [16384, 60000])
@@ -56,7 +61,10 @@ def test_raw_rgb_size_is_checked_before_reading(side, tmp_path, out, run_cli, mo
         raise AssertionError("the raw file was read before its size was checked")
     monkeypatch.setattr(Path, "read_bytes", never)
     path = scene(tmp_path, f'texture = {{ file = "sparse.rgb", width = {side}, height = {side} }}\n')
-    refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "sparse.rgb"))
+    line = refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "sparse.rgb"))
+    # within the pixel limit the file's size on disk is against what the header says; over it, the limit
+    assert (f"has {10 << 30} bytes, expected {side}×{side}×3" in line) if side * side <= limit("IMAGE_PIXELS") \
+        else (f"{side}×{side} is over the image limit" in line), line
 
 
 def _npy(path, shape, data=b"\0" * 64, descr="<f8"):

@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
-from ._inputs import refused, scene
+from ._inputs import refused, repeated_prefix, scene
 
 
 @pytest.fixture
@@ -26,8 +26,9 @@ def test_expression_error_at_frame_time_names_scene_key_and_frame(tmp_path, out,
 
 def test_expression_error_of_a_still_names_scene_key_and_time(tmp_path, out, run_cli):
     path = scene(tmp_path, 'name = "arm"\nvisible = "1/(time - 2)"\n')
-    refused(run_cli, out, path, "--time", "2", "-o", out / "x.png",
-            names=("scene.toml", "time 2 s", "'arm'", "visible"))
+    line = refused(run_cli, out, path, "--time", "2", "-o", out / "x.png",
+                   names=("scene.toml", "time 2 s", "'arm'", "visible"))
+    assert line.endswith("expression '1/(time - 2)': float division by zero"), line
 
 
 def test_expression_error_through_the_api(tmp_path):
@@ -63,13 +64,15 @@ def test_values_beyond_float32_are_refused_without_a_warning(case, tmp_path, out
     else:
         text += HUGE[case] + "\n"
     path = scene(tmp_path, text=text)
-    refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "float32"))
+    line = refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "float32"))
+    assert ("object1" in line or "objects[0]" in line) and repeated_prefix(line) is None, line  # named, once
 
 
 def test_mesh_file_vertex_beyond_float32(tmp_path, out, run_cli):
     (tmp_path / "huge.obj").write_text("v 1e300 0 0\nv 0 1 0\nv 1 0 0\nf 1 2 3\n")
     path = scene(tmp_path, text=scene(tmp_path).read_text().replace('"cube"', '"huge.obj"'))
-    refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "huge", "float32"))
+    line = refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "huge", "float32"))
+    assert "'v' coordinate" in line, line
 
 
 def test_camera_path_at_infinite_time_is_refused_without_numpy_warnings(tmp_path):
@@ -88,5 +91,6 @@ def test_camera_path_at_infinite_time_is_refused_without_numpy_warnings(tmp_path
 def test_light_expression_error_names_the_light(tmp_path, out, run_cli):
     path = scene(tmp_path, text=scene(tmp_path).read_text() +
                  '[[lights]]\ntype = "point"\nposition = ["1/(time - 1)", 2.0, 3.0]\n')
-    refused(run_cli, out, path, "--frames", "0:30", "-o", out / "film.mp4",
-            names=("scene.toml", "frame 24", "lights[0]", "1/(time - 1)"))
+    line = refused(run_cli, out, path, "--frames", "0:30", "-o", out / "film.mp4",
+                   names=("scene.toml", "frame 24", "lights[0]", "1/(time - 1)"))
+    assert line.endswith("float division by zero"), line

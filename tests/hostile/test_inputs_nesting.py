@@ -34,14 +34,16 @@ def test_deep_scene_file_is_refused_before_parsing(case, tmp_path, out, run_cli,
         raise AssertionError("the TOML parser was reached")
     monkeypatch.setattr(tomllib, "loads", never)
     path = scene(tmp_path, CASES[case])
-    refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "SINTESIS_MAX_NESTING"))
+    line = refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "SINTESIS_MAX_NESTING"))
+    assert f"nested more than {limit('NESTING')} levels deep" in line, line
 
 
 @pytest.mark.parametrize("value", ["[" * 3000 + "]" * 3000, "{a=" * 3000 + "1" + "}" * 3000])
 def test_deep_set_value_is_refused(value, tmp_path, out, run_cli):
     path = scene(tmp_path)
-    refused(run_cli, out, path, "--set", f"camera.eye={value}", "-o", out / "x.png",
-            names=("--set", "SINTESIS_MAX_NESTING"))
+    line = refused(run_cli, out, path, "--set", f"camera.eye={value}", "-o", out / "x.png",
+                   names=("--set", "SINTESIS_MAX_NESTING"))
+    assert f"--set value {value[:20]!r}…: nested more than {limit('NESTING')} levels deep" in line, line
 
 
 def test_depth_scan_matches_the_parsed_depth():
@@ -70,7 +72,8 @@ def test_dotted_keys_inside_inline_tables_are_measured_after_parsing(tmp_path, o
     The scan sees long dotted keys and the parsed document's depth is measured (without recursion)."""
     key = ".".join(["a"] * 40)
     path = scene(tmp_path, "[params]\nx = " + ("{ " + key + " = ") * 150 + "1" + "}" * 150 + "\n")
-    refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "SINTESIS_MAX_NESTING"))
+    line = refused(run_cli, out, path, "-o", out / "x.png", names=("scene.toml", "SINTESIS_MAX_NESTING"))
+    assert f"nested more than {limit('NESTING')} levels deep" in line, line
 
 
 def test_scan_edge_cases():

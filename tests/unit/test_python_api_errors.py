@@ -133,7 +133,7 @@ def test_every_python_api_error_here_is_a_sintesis_error():
     (lambda: sintesis.Camera().with_(fov=3), "did you mean 'fovy'?"),
     (lambda: Node(*range(12)), "12 positional arguments"),
     (lambda: sintesis.Camera(eye="abc"), "camera: eye: expected 3 finite numbers"),
-    (lambda: sintesis.Camera(fovy=None), "camera fovy: expected a finite number"),
+    (lambda: sintesis.Camera(fovy=None), "camera: fovy: expected a finite number"),
     (lambda: Node("a", children=[1]), "a: children: expected Node objects"),
     (lambda: Scene(lights=[1]), "Scene lights: expected Light objects"),
     (lambda: Scene(background="nope"), "unknown colour name 'nope'"),

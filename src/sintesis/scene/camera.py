@@ -57,7 +57,8 @@ class Camera:
                 continue
             if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)) or np.isnan(v) or \
                     (k != "far" and not np.isfinite(v)):
-                raise ParameterError(f"camera {k}: expected a finite number, got {v!r}")
+                key = "height" if k == "ortho_height" else k  # the scene file's name for it
+                raise ParameterError(f"camera: {key}: expected a finite number, got {v!r}")
             setattr(self, k, float(v))
         self.validate()
 

@@ -47,7 +47,7 @@ def _loc(loc: Iterable[Any]) -> str:
         if isinstance(part, int):
             out += f"[{part}]"
         elif part in ("str", "float", "int", "bool", "list[float]") or re.fullmatch(r"[A-Z]\w*Section", str(part)) or \
-                str(part).startswith(("list[", "dict[", "function-", "literal[")) or "[" in str(part):
+                str(part).startswith(("list[", "dict[", "function-", "literal[", "constrained-")) or "[" in str(part):
             continue  # pydantic's union-branch labels say nothing to a user
         else:
             name = str(part) if re.fullmatch(r"[\w\-]+", str(part)) else repr(str(part))
