@@ -156,16 +156,10 @@ def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.n
         n = len(a)
         r = None
         if op == "translate" and n == 3:
-            t0, t1, t2 = _array("f", a).tolist()
-            for row in m:
-                row[3] += row[0] * t0 + row[1] * t1 + row[2] * t2
+            times_translation(m, *_array("f", a).tolist())
             continue
         if op == "scale" and n in (1, 3):
-            s0, s1, s2 = _array("f", a * 3 if n == 1 else a).tolist()
-            for row in m:
-                row[0] *= s0
-                row[1] *= s1
-                row[2] *= s2
+            times_scale(m, *_array("f", a * 3 if n == 1 else a).tolist())
             continue
         if op == "rotate" and n == 4 and (a[1] != 0.0 or a[2] != 0.0 or a[3] != 0.0):
             r = T._rotation3(math.radians(a[0]), a[1], a[2], a[3])
@@ -176,13 +170,36 @@ def ops_matrix(ops: Sequence[tuple[str, Any]], env: Mapping[str, float]) -> np.n
             o = op_matrix(op, args, env).astype(np.float64).tolist()
             m = [[sum(row[k] * o[k][j] for k in range(4)) for j in range(4)] for row in m]
             continue
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = r
-        for row in m:
-            x, y, z = row[0], row[1], row[2]
-            row[0] = x * r00 + y * r10 + z * r20
-            row[1] = x * r01 + y * r11 + z * r21
-            row[2] = x * r02 + y * r12 + z * r22
+        times_rotation(m, r)
     return checked_float32(np.array(m, dtype=np.float64), "transform")
+
+
+# A 4×4 product as rows of numbers, times one operation, changing only the entries it changes. The entries
+# may be floats (ops_matrix: one list) or numpy columns (transform_batch: many lists at once), with the same
+# float operations in the same order either way, so both give the same bits.
+
+def times_translation(m: list, t0, t1, t2) -> None:
+    """``m ← m · T(t)``."""
+    for row in m:
+        row[3] = row[3] + (row[0] * t0 + row[1] * t1 + row[2] * t2)
+
+
+def times_scale(m: list, s0, s1, s2) -> None:
+    """``m ← m · S(s)``."""
+    for row in m:
+        row[0] = row[0] * s0
+        row[1] = row[1] * s1
+        row[2] = row[2] * s2
+
+
+def times_rotation(m: list, r) -> None:
+    """``m ← m · R``, ``R`` the 3×3 ``((r00, r01, r02), (r10, r11, r12), (r20, r21, r22))``."""
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = r
+    for row in m:
+        x, y, z = row[0], row[1], row[2]
+        row[0] = x * r00 + y * r10 + z * r20
+        row[1] = x * r01 + y * r11 + z * r21
+        row[2] = x * r02 + y * r12 + z * r22
 
 
 def checked_float32(m: np.ndarray, what: str) -> np.ndarray:

@@ -24,7 +24,7 @@ from typing import Iterable
 import numpy as np
 
 from ..geometry.mesh import FLOAT32_MAX
-from .node import _AXES, Node
+from .node import _AXES, Node, times_rotation, times_scale, times_translation
 
 _SHAPES = {("translate", 3), ("scale", 1), ("scale", 3), ("rotate", 4),
            ("rotate_x", 1), ("rotate_y", 1), ("rotate_z", 1)}
@@ -127,28 +127,17 @@ def _fill(shape: tuple, nodes: list[Node], values: list) -> int:
             a = v[:, j:j + n]
             j += n
             if op == "translate":
-                t0, t1, t2 = (_f32(a[:, k]) for k in range(3))
-                for row in m:
-                    row[3] = row[3] + (row[0] * t0 + row[1] * t1 + row[2] * t2)
+                times_translation(m, *(_f32(a[:, k]) for k in range(3)))
                 continue
             if op == "scale":
-                s0, s1, s2 = (_f32(a[:, 0]),) * 3 if n == 1 else (_f32(a[:, k]) for k in range(3))
-                for row in m:
-                    row[0] = row[0] * s0
-                    row[1] = row[1] * s1
-                    row[2] = row[2] * s2
+                times_scale(m, *((_f32(a[:, 0]),) * 3 if n == 1 else (_f32(a[:, k]) for k in range(3))))
                 continue
             if op == "rotate":
                 ok &= (a[:, 1] != 0.0) | (a[:, 2] != 0.0) | (a[:, 3] != 0.0)  # a zero axis: ops_matrix's error
                 r = _rotation3(a[:, 0], a[:, 1], a[:, 2], a[:, 3])
             else:
                 r = _AXES[op](*_cos_sin(a[:, 0]))
-            (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = r
-            for row in m:
-                x, y, z = row[0], row[1], row[2]
-                row[0] = x * r00 + y * r10 + z * r20
-                row[1] = x * r01 + y * r11 + z * r21
-                row[2] = x * r02 + y * r12 + z * r22
+            times_rotation(m, r)
     out = np.empty((count, 4, 4), dtype=np.float64)
     for r in range(4):
         for c in range(4):
