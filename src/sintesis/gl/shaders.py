@@ -23,6 +23,7 @@ from typing import Iterable, Mapping
 import moderngl
 import numpy as np
 
+from .._atomic import signals_held
 from ..errors import ShaderError
 from ..glsl import SHADER_DIR, VERSION, Source, map_log, preprocess  # the text side: includes, defines, line map
 
@@ -181,7 +182,10 @@ def compile_sources(ctx: moderngl.Context, sources: Mapping[str, Source], name: 
     program: every error they must fix is listed); otherwise one line, messages joined by `` | ``.
     """
     try:
-        glprog = ctx.program(**{k: s.text for k, s in sources.items()}, varyings=varyings or ())
+        # The driver's compiler must not be interrupted by a signal: Mesa's segfaulted when a SIGTERM arrived
+        # while it ran. Held for the compile, a Ctrl-C or SIGTERM is taken at once after it.
+        with signals_held():
+            glprog = ctx.program(**{k: s.text for k, s in sources.items()}, varyings=varyings or ())
     except moderngl.Error as exc:
         # moderngl: "GLSL Compiler failed\n\n<stage>\n=====\n<driver log>" (or "Linker").
         parts = str(exc).split("\n")
